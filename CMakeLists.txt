@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.20)
+project(vrsim VERSION 0.1 LANGUAGES C CXX)
+
+# C++17: Debian's libsystemc 2.3.4 is built for it (sc_api_version_2_3_4_cxx201703L).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VRSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(VRSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(GLM REQUIRED IMPORTED_TARGET glm)
+find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED CONFIG)
+find_package(Catch2 REQUIRED CONFIG)
+
+# Teem (NRRD) and NIfTI: Debian's CMake configs point at the wrong folders, so find them directly.
+find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
+find_library(TEEM_LIBRARY teem REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti/nifti1_io.h REQUIRED)
+find_library(NIFTIIO_LIBRARY niftiio REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+
+# stimuli: volumes in memory, their readers and writers, phantoms.
+file(GLOB VRSIM_STIMULI_SOURCES CONFIGURE_DEPENDS stimuli/*.cpp)
+add_library(vr_stimuli STATIC ${VRSIM_STIMULI_SOURCES})
+target_include_directories(vr_stimuli PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
+  ${NIFTI_INCLUDE_DIR}/nifti)  # nifti1_io.h includes <znzlib.h> from its own folder
+target_link_libraries(vr_stimuli PUBLIC PkgConfig::GLM PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m)
+
+# model: the hardware (view decomposition, arch stages; the SystemC modules later).
+file(GLOB VRSIM_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
+list(FILTER VRSIM_MODEL_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(vr_model STATIC ${VRSIM_MODEL_SOURCES})
+target_link_libraries(vr_model PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
+
+# golden: the float ray caster; it knows no hardware code.
+file(GLOB VRSIM_GOLDEN_SOURCES CONFIGURE_DEPENDS tb/golden/*.cpp)
+list(FILTER VRSIM_GOLDEN_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(vr_golden STATIC ${VRSIM_GOLDEN_SOURCES})
+target_link_libraries(vr_golden PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
+
+# tb: image output, the command line.
+file(GLOB VRSIM_TB_SOURCES CONFIGURE_DEPENDS tb/*.cpp)
+list(FILTER VRSIM_TB_SOURCES EXCLUDE REGEX "(_test|vrsim_main)\\.cpp$")
+add_library(vr_tb STATIC ${VRSIM_TB_SOURCES})
+target_link_libraries(vr_tb PUBLIC vr_model vr_golden PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(vrsim tb/vrsim_main.cpp)
+target_link_libraries(vrsim PRIVATE vr_tb)
+
+# Unit tests: one Catch2 binary, each TEST_CASE its own ctest entry.
+enable_testing()
+include(Catch)
+file(GLOB VRSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(unit_tests ${VRSIM_TEST_SOURCES})
+target_link_libraries(unit_tests PRIVATE vr_tb Catch2::Catch2)
+target_compile_definitions(unit_tests PRIVATE VRSIM_BINARY="$<TARGET_FILE:vrsim>"
+  VRSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(unit_tests vrsim)
+catch_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Benchmarks: VolPack's shear-warp renderer on brainsmall.den, the reference our renderers are
+# timed against (scripts/bench_golden_vs_volpack.sh). A plain C program, not a test.
+find_path(VOLPACK_INCLUDE_DIR volpack.h REQUIRED)
+find_library(VOLPACK_LIBRARY volpack REQUIRED)
+add_executable(volpack_bench tb/bench/volpack_bench.c)
+set_target_properties(volpack_bench PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_include_directories(volpack_bench PRIVATE ${VOLPACK_INCLUDE_DIR})
+target_link_libraries(volpack_bench PRIVATE ${VOLPACK_LIBRARY} m)

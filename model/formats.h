@@ -1,0 +1,46 @@
+// The hardware's number formats and sizes: one set of parameters, so that precision and
+// size can be swept. Defaults are the paper's where it gives them (8.8 ray coordinates, a
+// 384 x 40 physical ray array, two intersection slots); the others are chosen and argued
+// in docs/architecture.md ("Formats").
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace vr {
+
+struct Formats {
+  // Bits of a voxel coordinate (the memory incrementor's x, y, z; V_x and V_z in the ray
+  // array). 0: the narrowest that holds the volume (8 for 256^3).
+  int coordBits = 0;
+  // Bits of a warp row (Y_pe, V_y). 0: the narrowest that holds the image height.
+  int rowBits = 0;
+  // Fraction bits of each warp row's V_y accumulator (two registers and an adder per row).
+  int warpFracBits = 16;
+  // Fraction bits of the ray registers R_x, R_z and their increments (the paper: 8).
+  int rayFracBits = 8;
+  // Intersection slots (pv1, pv2) carried with each voxel through the ray array.
+  int pvSlots = 2;
+  // Shading pipeline: fraction bits of opacity and shade (Q0.x, 1.0 representable) and of
+  // the compositing accumulators.
+  int opacityBits = 12;
+  int shadeBits = 12;
+  int accumBits = 16;
+  // Physical ray-array columns (rays per row in one pass); 0: the whole image width.
+  int rayWidth = 40;
+};
+
+// Formats with every 0 resolved for a volume of largest dimension n and an image W x H.
+struct ResolvedFormats : Formats {
+  int n = 0, width = 0, height = 0;
+  int passes = 1;  // ceil(width / rayWidth)
+};
+
+// Resolve and check: throws InputError naming the format that cannot hold the size (never
+// wraps silently).
+ResolvedFormats resolveFormats(const Formats& f, int n, int width, int height);
+
+// Bits needed to hold 0..v-1.
+int bitsFor(int64_t v);
+
+}  // namespace vr

@@ -1,0 +1,27 @@
+// The double-buffered memory's write side: the coordinate swap. An incrementor walks the
+// incoming volume in world order (x fastest) and three multiplexers and inverters turn each
+// (x, y, z) into the limited-view address where the voxel is stored (paper section 5.1).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "model/view.h"
+#include "stimuli/volume.h"
+
+namespace vr {
+
+// A volume as the read side sees it: limited-view axes, x' fastest.
+struct LimitedVolume {
+  std::array<int, 3> dims{0, 0, 0};  // (Lx, Ly, Lz)
+  std::vector<uint8_t> voxels;
+  uint8_t at(int x, int y, int z) const {
+    return voxels[(size_t(z) * dims[1] + y) * dims[0] + x];
+  }
+};
+
+// Store a world volume through the swap's address remap.
+LimitedVolume storeSwapped(const Volume& world, const CoordinateSwap& swap);
+
+}  // namespace vr

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Install what the project needs from Debian's packages (idempotent; needs root or sudo).
+set -euo pipefail
+pkgs=(build-essential cmake pkg-config
+      libsystemc-dev libglm-dev libopenimageio-dev openimageio-tools catch2 libcli11-dev
+      nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev libvolpack1-dev gtkwave python3)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#pkgs[@]} packages present"
+  exit 0
+fi
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install_deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null

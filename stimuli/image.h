@@ -1,0 +1,19 @@
+// A grey image in memory: row 0 is the top row, values in [0, 1] (a PNG stores round(255 v)).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace vr {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> pixels;  // width * height, row-major, row 0 at the top
+
+  Image() = default;
+  Image(int w, int h, float fill = 0.0f) : width(w), height(h), pixels(size_t(w) * h, fill) {}
+  float& at(int col, int row) { return pixels[size_t(row) * width + col]; }
+  float at(int col, int row) const { return pixels[size_t(row) * width + col]; }
+};
+
+}  // namespace vr

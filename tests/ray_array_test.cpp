@@ -1,0 +1,128 @@
+// The ray array: the functional row walk against the PEs stepped one voxel at a time, the
+// two-sample bound, and the PE's branches.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <tuple>
+
+#include "model/memory.h"
+#include "model/ray_array.h"
+
+using namespace vr;
+
+namespace {
+
+using Event = std::tuple<int, int, int, int>;  // x, z, fx, fz
+
+FrameSetup rayFrame(double theta, double phi, std::array<int, 3> worldDims, int side,
+                    Formats f = Formats{}) {
+  ViewDecomposition vd = decomposeView(theta, phi);
+  return initialiseFrame(vd, vd.swap.limitedDims(worldDims), side, side, f);
+}
+
+}  // namespace
+
+TEST_CASE("ray_array: PE branches", "[ray]") {
+  RayPeConfig cfg{100, 256, 7, 10, 10, 8, 2};  // one plane a step
+  RayPeCounters c;
+  // Ray in cell (3, 4) with room for one more step inside.
+  RayRegs ray{3 * 256 + 10, 4 * 256 + 5, true};
+  RayStreamSlot slot;
+  slot.valid = true;
+  slot.vx = 3;
+  slot.vz = 4;
+  // A voxel elsewhere: nothing happens.
+  RayStreamSlot other = slot;
+  other.vx = 2;
+  RayRegs before = ray;
+  CHECK(rayPeStep(ray, cfg, other, c) == 0);
+  CHECK(ray == before);
+  // The voxel of its cell: one sample into pv1, fractions relative to the cell centre.
+  CHECK(rayPeStep(ray, cfg, slot, c) == 1);
+  CHECK(slot.pv[0] == Intersection{true, 7, int16_t(10 - 128), int16_t(5 - 128)});
+  CHECK(ray.rx == before.rx + 100);
+  CHECK(ray.rz == before.rz + 256);
+  // A second ray fills pv2, a third finds no slot and is counted lost.
+  RayRegs r2{3 * 256 + 200, 4 * 256 + 250, true};
+  CHECK(rayPeStep(r2, cfg, slot, c) == 1);
+  CHECK(slot.pv[1].valid);
+  RayRegs r3{3 * 256 + 1, 4 * 256 + 1, true};
+  CHECK(rayPeStep(r3, cfg, slot, c) == 1);
+  CHECK(c.samplesLost == 1);
+  // Two samples in one voxel in one clock (small steps).
+  RayPeConfig small{60, 60, 1, 10, 10, 8, 2};
+  RayRegs r4{5 * 256 + 0, 5 * 256 + 0, true};
+  RayStreamSlot s2;
+  s2.valid = true;
+  s2.vx = 5;
+  s2.vz = 5;
+  CHECK(rayPeStep(r4, small, s2, c) == 2);
+  CHECK((s2.pv[0].valid && s2.pv[1].valid));
+  // Leaving the volume makes the ray inactive; an inactive ray or empty slot does nothing.
+  RayRegs edge{9 * 256 + 250, 9 * 256 + 250, true};
+  RayStreamSlot s3;
+  s3.valid = true;
+  s3.vx = 9;
+  s3.vz = 9;
+  CHECK(rayPeStep(edge, cfg, s3, c) == 1);
+  CHECK_FALSE(edge.active);
+  CHECK(rayPeStep(edge, cfg, s3, c) == 0);
+  RayStreamSlot empty;
+  RayRegs r5{3 * 256, 4 * 256, true};
+  CHECK(rayPeStep(r5, cfg, empty, c) == 0);
+}
+
+TEST_CASE("ray_array: row walk equals the PEs stepped voxel by voxel", "[ray]") {
+  long rowsChecked = 0, samplesChecked = 0;
+  for (double theta = 0; theta < 360; theta += 22.5)
+    for (double phi : {0.0, 20.0, 44.0, 45.0, 60.0, 90.0, 125.0, 160.0, 180.0})
+      for (Formats f : {Formats{}, Formats{0, 0, 16, 6, 1, 12, 12, 16, 4}}) {
+        FrameSetup fs = rayFrame(theta, phi, {11, 7, 9}, 17, f);
+        RowScratch scratch(size_t(fs.dims[0]) * fs.dims[2]);
+        for (int row = 0; row < fs.height; ++row) {
+          std::map<int, std::vector<Event>> walked, streamed;
+          RowCounters rc;
+          walkRow(fs, row, scratch, rc,
+                  [&](int j, int x, int z, int fx, int fz, bool kept) {
+                    if (kept) walked[j].emplace_back(x, z, fx, fz);
+                    return true;
+                  },
+                  [](int) {});
+          RayPeCounters pc;
+          streamRowThroughPes(fs, row, pc, [&](const RayStreamSlot& s) {
+            for (int k = 0; k < kMaxPvSlots; ++k)
+              if (s.pv[k].valid) streamed[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
+          });
+          INFO("theta " << theta << " phi " << phi << " row " << row << " slots " << f.pvSlots);
+          REQUIRE(walked == streamed);
+          REQUIRE(rc.samples == pc.samples);
+          REQUIRE(rc.samplesLost == pc.samplesLost);
+          REQUIRE(pc.beyondTwo == 0);
+          ++rowsChecked;
+          samplesChecked += long(rc.samples);
+        }
+      }
+  CHECK(rowsChecked > 1000);
+  CHECK(samplesChecked > 100000);
+}
+
+TEST_CASE("ray_array: at most two samples per voxel per ray, over every range", "[ray]") {
+  // A ray steps one voxel spacing; in a warp row, planes lie 1/cos(tX) apart along z and a
+  // step advances z by cos(tY), so a plane holds at most 1/(cos tX cos tY) <= 2 samples of
+  // one ray, and R_z's increment is >= 1/2 plane in fixed point too.
+  int worst = 0;
+  for (double theta = 0; theta < 360; theta += 5)
+    for (double phi = 0; phi <= 180; phi += 5) {
+      FrameSetup fs = rayFrame(theta, phi, {24, 20, 16}, 36);
+      REQUIRE(fs.rayDz >= (1 << (fs.fmt.rayFracBits - 1)));
+      RowScratch scratch(size_t(fs.dims[0]) * fs.dims[2]);
+      for (int row = 0; row < fs.height; ++row) {
+        RowCounters rc;
+        walkRow(fs, row, scratch, rc, [](int, int, int, int, int, bool) { return true; },
+                [](int) {});
+        REQUIRE(rc.beyondTwo == 0);
+        worst = std::max(worst, rc.maxPerVoxelRay);
+      }
+    }
+  CHECK(worst == 2);
+}
