@@ -44,6 +44,7 @@ target_link_libraries(vr_stimuli PUBLIC PkgConfig::GLM PRIVATE ${TEEM_LIBRARY} $
 # model: the hardware (view decomposition, arch stages; the SystemC modules later).
 file(GLOB VRSIM_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
 list(FILTER VRSIM_MODEL_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+list(FILTER VRSIM_MODEL_SOURCES EXCLUDE REGEX "(_pe|_rtl)\\.cpp$")  # SystemC: vr_systemc
 add_library(vr_model STATIC ${VRSIM_MODEL_SOURCES})
 target_link_libraries(vr_model PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
 
@@ -55,7 +56,7 @@ target_link_libraries(vr_golden PUBLIC vr_stimuli PkgConfig::GLM Threads::Thread
 
 # tb: image output, the command line.
 file(GLOB VRSIM_TB_SOURCES CONFIGURE_DEPENDS tb/*.cpp)
-list(FILTER VRSIM_TB_SOURCES EXCLUDE REGEX "(_test|vrsim_main)\\.cpp$")
+list(FILTER VRSIM_TB_SOURCES EXCLUDE REGEX "(_test|vrsim_main|_tb)\\.cpp$|/tb/trace\\.cpp$")
 add_library(vr_tb STATIC ${VRSIM_TB_SOURCES})
 target_link_libraries(vr_tb PUBLIC vr_model vr_golden PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json)
 
@@ -81,3 +82,14 @@ add_executable(volpack_bench tb/bench/volpack_bench.c)
 set_target_properties(volpack_bench PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_include_directories(volpack_bench PRIVATE ${VOLPACK_INCLUDE_DIR})
 target_link_libraries(volpack_bench PRIVATE ${VOLPACK_LIBRARY} m)
+
+# SystemC: PEs, per-PE arrays, their testbenches (issue 4)
+add_library(vr_systemc STATIC model/warp_pe.cpp model/ray_pe.cpp model/warp_array_rtl.cpp
+  model/ray_array_rtl.cpp tb/trace.cpp)
+target_link_libraries(vr_systemc PUBLIC vr_model PkgConfig::SYSTEMC)
+foreach(vrsim_tb warp_pe_tb ray_pe_tb warp_array_rtl_tb ray_array_rtl_tb)
+  add_executable(${vrsim_tb} tb/${vrsim_tb}.cpp)
+  target_link_libraries(${vrsim_tb} PRIVATE vr_systemc Catch2::Catch2)
+endforeach()
+add_test(NAME warp_pe_tb COMMAND warp_pe_tb)
+add_test(NAME ray_pe_tb COMMAND ray_pe_tb)

@@ -25,8 +25,8 @@ void renderRow(const FrameSetup& fs, const WarpedVolume& warped, const ShadingTa
     const int density = sampleDensity(warped, x, row, z, fx, fz, fs.fmt.rayFracBits);
     // Shade only what the mode can use: the rest changes nothing.
     bool needShade = false;
-    if (tables.mode == Mode::Surface) needShade = density >= tables.threshold;
-    if (tables.mode == Mode::Composite) needShade = tables.opacity[density] > 0;
+    if (tables.mode == Mode::Surface) needShade = density >= tables.threshold << kDensityFracBits;
+    if (tables.mode == Mode::Composite) needShade = opacityAt(tables, density) > 0;
     uint32_t shade = 0;
     float gradMag = 0;
     if (needShade) {
@@ -52,17 +52,22 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
   if (p.threshold < 0 || p.threshold > 255) throw InputError("threshold must lie in 0..255");
 
   // Memory: store the volume through the coordinate swap.
-  LimitedVolume limited = storeSwapped(vol, view.swap);
+  // Each stage's storage is kept for this thread's next frame (no allocation, no page
+  // faults in a --repeat loop). Worker threads must see this thread's instances, hence
+  // the plain references.
+  static thread_local LimitedVolume limitedStorage;
+  static thread_local FrameSetup setupStorage;
+  static thread_local WarpedVolume warpedStorage;
+  LimitedVolume& limited = limitedStorage;
+  FrameSetup& fs = setupStorage;
+  WarpedVolume& warped = warpedStorage;
+  storeSwapped(vol, view.swap, limited);
   // DSP: the frame's start values and increments.
-  FrameSetup fs = initialiseFrame(view, limited.dims, width, height, formats);
+  initialiseFrame(view, limited.dims, width, height, formats, fs);
   int threads = p.threads > 0 ? p.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, height);
   // Warp array: rotate every column about X.
   WarpCounters wc;
-  // The warped volume's storage is kept for this thread's next frame. Worker threads must
-  // see this thread's instance, hence the plain reference.
-  static thread_local WarpedVolume warpedStorage;
-  WarpedVolume& warped = warpedStorage;
   warpVolume(fs, limited, warped, wc, threads);
   // Ray array, shading, screen buffer: rows are independent.
   ShadingTables tables = makeShadingTables(p, fs.fmt);

@@ -19,9 +19,8 @@ bool cellInside(const RayRegs& r, const std::array<int, 3>& dims, int fracBits) 
 
 }  // namespace
 
-FrameSetup initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& dims,
-                           int width, int height, const Formats& formats) {
-  FrameSetup fs;
+void initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& dims, int width,
+                     int height, const Formats& formats, FrameSetup& fs) {
   int n = std::max(dims[0], std::max(dims[1], dims[2]));
   fs.fmt = resolveFormats(formats, n, width, height);
   fs.dims = dims;
@@ -120,7 +119,6 @@ FrameSetup initialiseFrame(const ViewDecomposition& view, const std::array<int, 
   fs.tanX14 = int32_t(toFixed(tanX, 14));
   fs.sinY14 = int32_t(toFixed(sy, 14));
   fs.cosY14 = int32_t(toFixed(cy, 14));
-  return fs;
 }
 
 }  // namespace vr

@@ -43,9 +43,17 @@ struct FrameSetup {
   uint64_t dspOps = 0;
 };
 
-// Compute a frame's set-up. Throws InputError when the formats cannot hold it.
-FrameSetup initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& limitedDims,
-                           int width, int height, const Formats& formats);
+// Compute a frame's set-up into fs (its storage reused). Throws InputError when the formats
+// cannot hold it.
+void initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& limitedDims,
+                     int width, int height, const Formats& formats, FrameSetup& fs);
+inline FrameSetup initialiseFrame(const ViewDecomposition& view,
+                                  const std::array<int, 3>& limitedDims, int width, int height,
+                                  const Formats& formats) {
+  FrameSetup fs;
+  initialiseFrame(view, limitedDims, width, height, formats, fs);
+  return fs;
+}
 
 // Cell of a biased fixed-point ray coordinate (its integer part) and its fraction in
 // [-1/2, 1/2) cell, in units of 2^-fracBits.

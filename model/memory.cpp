@@ -3,9 +3,8 @@
 
 namespace vr {
 
-LimitedVolume storeSwapped(const Volume& world, const CoordinateSwap& swap) {
+void storeSwapped(const Volume& world, const CoordinateSwap& swap, LimitedVolume& out) {
   const std::array<int, 3> worldDims{world.nx, world.ny, world.nz};
-  LimitedVolume out;
   out.dims = swap.limitedDims(worldDims);
   out.voxels.resize(world.voxels.size());
   // Each limited axis a contributes (flip ? L_a - 1 - w : w) * stride_a to the address, w
@@ -28,7 +27,6 @@ LimitedVolume storeSwapped(const Volume& world, const CoordinateSwap& swap) {
       int64_t addr = base + j * strideWorld[1] + k * strideWorld[2];
       for (int i = 0; i < world.nx; ++i, addr += strideWorld[0]) out.voxels[addr] = world.voxels[src++];
     }
-  return out;
 }
 
 }  // namespace vr

@@ -21,7 +21,12 @@ struct LimitedVolume {
   }
 };
 
-// Store a world volume through the swap's address remap.
-LimitedVolume storeSwapped(const Volume& world, const CoordinateSwap& swap);
+// Store a world volume through the swap's address remap into out (its storage reused).
+void storeSwapped(const Volume& world, const CoordinateSwap& swap, LimitedVolume& out);
+inline LimitedVolume storeSwapped(const Volume& world, const CoordinateSwap& swap) {
+  LimitedVolume out;
+  storeSwapped(world, swap, out);
+  return out;
+}
 
 }  // namespace vr

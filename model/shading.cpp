@@ -21,6 +21,7 @@ ShadingTables makeShadingTables(const RenderParams& p, const ResolvedFormats& f)
   for (int d = 0; d < 256; ++d)
     t.opacity[d] =
         uint32_t(std::lround(std::ldexp(densityOnly.opacity(float(d), 0.0f), f.opacityBits)));
+  t.opacity[256] = t.opacity[255];
   t.gradientWeighted = p.tf.gradientWeighted;
   t.gradRef = p.tf.gradRef;
   t.ambient = p.shading.ambient;
@@ -33,15 +34,17 @@ ShadingTables makeShadingTables(const RenderParams& p, const ResolvedFormats& f)
 
 int sampleDensity(const WarpedVolume& w, int x, int row, int z, int fx, int fz, int fracBits) {
   const uint8_t* p = &w.voxels[w.index(x, row, z)];
-  if ((fx | fz) == 0) return p[0];
+  if ((fx | fz) == 0) return int(p[0]) << kDensityFracBits;
   const int one = 1 << fracBits;
   const ptrdiff_t sx = fx >= 0 ? 1 : -1;
   const ptrdiff_t sz = fz >= 0 ? ptrdiff_t(w.planeStride()) : -ptrdiff_t(w.planeStride());
   const int wx = std::abs(fx), wz = std::abs(fz);
   const int64_t a = int64_t(p[0]) * (one - wx) + int64_t(p[sx]) * wx;
   const int64_t b = int64_t(p[sz]) * (one - wx) + int64_t(p[sz + sx]) * wx;
-  const int64_t sum = a * (one - wz) + b * wz;
-  return int((sum + (int64_t(1) << (2 * fracBits - 1))) >> (2 * fracBits));
+  const int64_t sum = a * (one - wz) + b * wz;  // 2 fracBits fraction bits
+  const int shift = 2 * fracBits - kDensityFracBits;
+  if (shift <= 0) return int(sum << -shift);
+  return int((sum + (int64_t(1) << (shift - 1))) >> shift);
 }
 
 void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTables& t, int x,
@@ -78,31 +81,34 @@ void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTable
   const int64_t gy = (dRow << 14) - ((fs.tanX14 * gz) >> 14);
   const int64_t norm2 = gx * gx + gy * gy + gz * gz;
   // N.e with N = -g/|g| and e = -(sin tY, 0, cos tY): N.e = (gx sin tY + gz cos tY) / |g|.
-  double nDotE = 0.0;
-  if (norm2 > 0) {
+  // The divider and square root are one exactly rounded float unit.
+  float nDotE = 0.0f;
+  const float norm = std::sqrt(float(norm2));
+  gradMag = norm * (1.0f / float(1 << 19));  // |D| / (2 * 16) per axis
+  if (gradMag >= Shading::kMinGradient) {
     const int64_t dot = (gx * fs.sinY14 + gz * fs.cosY14) >> 14;
-    nDotE = double(dot) / std::sqrt(double(norm2));
+    nDotE = float(dot) / norm;
   }
-  const double s = t.ambient + t.diffuse * std::max(0.0, nDotE);
-  shade = uint32_t(std::lround(std::ldexp(std::min(s, 1.0), t.shadeBits)));
-  gradMag = float(std::sqrt(double(norm2)) / double(1 << 19));  // |D| / (2 * 16) per axis
+  const float s = std::min(1.0f, t.ambient + t.diffuse * std::max(0.0f, nDotE));
+  shade = uint32_t(s * float(1u << t.shadeBits) + 0.5f);
 }
 
 void compositeSample(const ShadingTables& t, PixelAccum& px, int density, uint32_t shade,
                      float gradMag) {
   switch (t.mode) {
     case Mode::Surface:
-      if (density >= t.threshold) {
+      if (density >= t.threshold << kDensityFracBits) {
         px.c = shade;
         px.done = true;
       }
       return;
     case Mode::Mip:
-      px.maxDensity = uint8_t(std::max<int>(px.maxDensity, density));
+      px.maxDensity = uint8_t(std::max<int>(
+          px.maxDensity, (density + (1 << (kDensityFracBits - 1))) >> kDensityFracBits));
       if (px.maxDensity == 255) px.done = true;
       return;
     case Mode::Composite: {
-      uint64_t alpha = t.opacity[density];
+      uint64_t alpha = opacityAt(t, density);
       if (t.gradientWeighted) {
         uint64_t gw = uint64_t(std::lround(
             std::ldexp(std::min(1.0f, gradMag / t.gradRef), t.opacityBits)));

@@ -18,7 +18,7 @@ struct ShadingTables {
   Mode mode = Mode::Surface;
   int threshold = 128;
   int opacityBits = 12, shadeBits = 12, accumBits = 16;
-  uint32_t opacity[256] = {};  // TF opacity of each density (Q0.opacityBits)
+  uint32_t opacity[257] = {};  // TF opacity of each whole density (Q0.opacityBits), [256] = [255]
   bool gradientWeighted = false;
   float gradRef = 32.0f;
   float ambient = 0.15f, diffuse = 0.85f;
@@ -32,9 +32,21 @@ ShadingTables makeShadingTables(const RenderParams& p, const ResolvedFormats& f)
 // The window's voxels at (x, row, z), 0 outside the warped volume (up to one voxel out).
 inline int warpedAt(const WarpedVolume& w, int x, int row, int z) { return w.at(x, row, z); }
 
-// The sample's density: bilinear in (x, z) from the fractional parts fx, fz (units of
-// 2^-fracBits, in [-1/2, 1/2)), rounded to 8 bits.
+// Sample densities carry 8 fraction bits (Q8.8), so that a threshold or the transfer
+// function sees the interpolated value, not a rounded one.
+constexpr int kDensityFracBits = 8;
+
+// The sample's density (Q8.8): bilinear in (x, z) from the fractional parts fx, fz (units
+// of 2^-fracBits, in [-1/2, 1/2)), rounded to kDensityFracBits.
 int sampleDensity(const WarpedVolume& w, int x, int row, int z, int fx, int fz, int fracBits);
+
+// The transfer function's opacity at a Q8.8 density: the table interpolated linearly, which
+// is exact for the piecewise-linear ramp when its knots are whole densities.
+inline uint32_t opacityAt(const ShadingTables& t, int density) {
+  const int i = density >> kDensityFracBits, f = density & ((1 << kDensityFracBits) - 1);
+  const int64_t a = t.opacity[i], b = t.opacity[i + 1];
+  return uint32_t(a + (((b - a) * f + (1 << (kDensityFracBits - 1))) >> kDensityFracBits));
+}
 
 // The sample's shade (Q0.shadeBits) and gradient magnitude (density units per voxel) from
 // the central differences of the window centred at (x, row, z).
@@ -49,6 +61,7 @@ struct PixelAccum {
 };
 
 // Fold one sample into its pixel. Returns false if the pixel needs no more samples.
+// density is Q8.8.
 void compositeSample(const ShadingTables& t, PixelAccum& px, int density, uint32_t shade,
                      float gradMag);
 

@@ -42,8 +42,12 @@ struct TransferFunction {
 
 // Lambert diffuse plus ambient with a headlight (the light travels along the rays, so
 // L = e): shade = ambient + diffuse * max(0, N.e), N = -grad / |grad| the outward normal.
-// A zero gradient gives ambient only. ambient > 0 keeps every hit non-zero in a PNG.
+// A gradient shorter than kMinGradient (density units per voxel) counts as zero and gives
+// ambient only: below it the direction is rounding, not data (8-bit data differ by at least
+// 1 between voxels, so a real central difference is at least 1/2). ambient > 0 keeps every
+// hit non-zero in a PNG.
 struct Shading {
+  static constexpr float kMinGradient = 1.0f / 64.0f;
   float ambient = 0.15f;
   float diffuse = 0.85f;
   float shade(float nDotE) const { return ambient + diffuse * std::max(0.0f, nDotE); }

@@ -63,13 +63,17 @@ struct RaySpan {
 bool clipRay(const Frame& f, const glm::dvec3& oWorld, double& tEntry, double& tExit) {
   tEntry = -HUGE_VAL;
   tExit = HUGE_VAL;
+  // A direction component below kParallel is the rounding of cos(90 degrees): the ray runs
+  // along that face (kept when it lies on it, within kFaceSlack), rather than crossing it
+  // at a point far off; otherwise a ray on a face would keep only half its samples.
+  constexpr double kParallel = 1e-12, kFaceSlack = 1e-9;
   for (int a = 0; a < 3; ++a) {
     double o = oWorld[a], d = f.rayDirWorld[a];
-    if (d == 0.0) {
-      if (o < f.boxLo[a] || o > f.boxHi[a]) return false;
+    if (std::abs(d) < kParallel) {
+      if (o < f.boxLo[a] - kFaceSlack || o > f.boxHi[a] + kFaceSlack) return false;
       continue;
     }
-    double t0 = (f.boxLo[a] - o) / d, t1 = (f.boxHi[a] - o) / d;
+    double t0 = (f.boxLo[a] - kFaceSlack - o) / d, t1 = (f.boxHi[a] + kFaceSlack - o) / d;
     if (t0 > t1) std::swap(t0, t1);
     tEntry = std::max(tEntry, t0);
     tExit = std::min(tExit, t1);
@@ -118,11 +122,12 @@ void march(const Frame& f, const RaySpan& r, ThreadStats& st, SkipFn skip, Visit
   }
 }
 
-// Shade a sample with gradient g: N = -g/|g|, zero gradient gives ambient only.
+// Shade a sample with gradient g: N = -g/|g|; a gradient shorter than Shading::kMinGradient
+// (its direction then is rounding, e.g. the 1e-7 weight of a neighbour) gives ambient only.
 float shadeGradient(const Frame& f, const glm::vec3& g) {
   float len2 = g.x * g.x + g.y * g.y + g.z * g.z;
   float nDotE = 0.0f;
-  if (len2 > 0.0f) {
+  if (len2 >= Shading::kMinGradient * Shading::kMinGradient) {
     float len = std::sqrt(len2);
     nDotE = -(g.x * f.eyeDirWorld.x + g.y * f.eyeDirWorld.y + g.z * f.eyeDirWorld.z) / len;
   }
@@ -194,8 +199,15 @@ void renderRows(const Frame& f, Image& img, std::atomic<int>& nextRow, ThreadSta
       double tEntry, tExit;
       float pixel = 0.0f;
       if (clipRay(f, r.originWorld, tEntry, tExit)) {
-        r.t0 = tEntry;
-        r.count = int64_t(std::floor((tExit - tEntry) / f.step + kLastSampleSlack)) + 1;
+        // Samples lie on the planes p.d = k step (d the ray direction), the same lattice for
+        // every ray: o.d = c.d, so t = k step - c.d. The first is the first at or after the
+        // entry (a sample on the entry face is kept, within kLastSampleSlack steps).
+        const double phase = glm::dot(f.centreWorld, f.rayDirWorld);
+        const double kFirst = std::ceil((tEntry + phase) / f.step - kLastSampleSlack);
+        r.t0 = std::max(tEntry, kFirst * f.step - phase);
+        r.count = r.t0 <= tExit + kLastSampleSlack * f.step
+                      ? int64_t(std::floor((tExit - r.t0) / f.step + kLastSampleSlack)) + 1
+                      : 0;
         switch (f.p->mode) {
           case Mode::Surface:
             pixel = castSurface(f, r, st);

@@ -5,9 +5,10 @@
 //  - Rays: pixel (col, row) casts the ray through c + (col - (W-1)/2) u + ((H-1)/2 - row) v
 //    travelling along -e, c the volume centre (contract, "The view"). Set-up in double.
 //  - Clipping: each ray is clipped to the box of voxel centres [0, NX-1] x [0, NY-1] x
-//    [0, NZ-1] (inclusive: a ray lying on a face is kept); samples lie at t_entry + k step,
-//    k = 0, 1, ... while t <= t_exit (+1e-6 step, so a sample on the exit face is kept; the
-//    sampler clamps it into the box). Positions are computed in double from k (never
+//    [0, NZ-1] (inclusive: a ray lying on a face is kept); samples lie on the planes
+//    p.d = k step (d = -e), the same lattice for every ray and every engine, from the first
+//    at or after t_entry while t <= t_exit (+1e-6 step either side, so a sample on a face is
+//    kept; the sampler clamps it into the box). Positions are computed in double from k (never
 //    accumulated), so they are the same whatever is skipped.
 //  - Sampling: trilinear density, trilinear central-difference gradient (field.h), in float.
 //  - Modes: surface: the first sample with density >= threshold, pixel = shade(N.e),

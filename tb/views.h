@@ -1,0 +1,54 @@
+// View lists for the array testbenches: --views paper | quick | sweep | T:P,T:P,...
+#pragma once
+
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "stimuli/errors.h"
+
+namespace vr::tb {
+
+struct View {
+  double theta = 45, phi = 45;  // degrees, the contract's spherical eye direction
+};
+
+inline std::ostream& operator<<(std::ostream& s, const View& v) {
+  return s << "theta " << v.theta << " phi " << v.phi;
+}
+
+// paper: the paper's Figure 7a view (theta 45, phi 45). quick: that and five more, one per
+// dominant axis. sweep: the paper's view, both poles, and 8 thetas x 3 phis, which reach
+// all six ranges of the view decomposition with rotations of either sign about X and Y.
+inline std::vector<View> parseViews(const std::string& spec) {
+  std::vector<View> v;
+  if (spec == "paper") return {View{45, 45}};
+  if (spec == "quick") return {{45, 45}, {0, 0}, {100, 80}, {200, 140}, {300, 60}, {30, 178}};
+  if (spec == "sweep") {
+    v = {{45, 45}, {0, 0}, {0, 180}, {90, 90}};
+    for (double t : {10.0, 45.0, 100.0, 160.0, 210.0, 260.0, 300.0, 345.0})
+      for (double p : {30.0, 80.0, 140.0}) v.push_back({t, p});
+    return v;
+  }
+  std::stringstream in(spec);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const size_t colon = item.find(':');
+    View w;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no colon");
+      size_t a = 0, b = 0;
+      w.theta = std::stod(item.substr(0, colon), &a);
+      w.phi = std::stod(item.substr(colon + 1), &b);
+      if (a != colon || b != item.size() - colon - 1) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      throw InputError("--views: '" + item + "' is not THETA:PHI (degrees)");
+    }
+    v.push_back(w);
+  }
+  if (v.empty()) throw InputError("--views: expected paper, quick, sweep or THETA:PHI,...");
+  return v;
+}
+
+}  // namespace vr::tb

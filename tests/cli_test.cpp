@@ -1,0 +1,186 @@
+// The command line as the contract drives it: exit status, one line on stderr, no partial
+// output, the same bytes for the same inputs.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string err, out;
+};
+
+// Run vrsim with args (a shell fragment), capturing stdout and stderr.
+Run vrsim(const std::string& args, const fs::path& dir) {
+  fs::path outFile = dir / "stdout.txt", errFile = dir / "stderr.txt";
+  std::string cmd = std::string(VRSIM_BINARY) + " " + args + " >" + outFile.string() + " 2>" +
+                    errFile.string() + " </dev/null";
+  int rc = std::system(cmd.c_str());
+  Run r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  r.out = slurp(outFile);
+  r.err = slurp(errFile);
+  fs::remove(outFile);
+  fs::remove(errFile);
+  return r;
+}
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("vrsim_cli_test_" + std::to_string(getpid()));
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::string slurpBytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+long countLines(const std::string& s) {
+  long n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("cli: bad input gives one line on stderr, exit 2, no output file", "[cli]") {
+  TempDir t;
+  const std::string d = t.path.string();
+  // A small valid volume to vary one thing at a time.
+  REQUIRE(vrsim("phantom --kind sphere --size 12 --out " + d + "/v.nrrd", t.path).status == 0);
+  {
+    std::ofstream trunc(d + "/trunc.raw", std::ios::binary);
+    trunc << std::string(100, 'x');
+  }
+  {
+    std::ofstream bad(d + "/bad.nrrd");
+    bad << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 10 10 10\nencoding: raw\n\nshort";
+  }
+  const std::string out = d + "/img.png";
+  const std::string good = "render --engine golden --volume " + d + "/v.nrrd --out " + out;
+  const char* cases[] = {
+      "render --engine golden --volume /nonexistent/v.nrrd --out OUT",
+      "render --engine golden --volume DIR/trunc.raw --dims 10,10,10 --out OUT",
+      "render --engine golden --volume DIR/trunc.raw --out OUT",
+      "render --engine golden --volume DIR/trunc.raw --dims 0,10,10 --out OUT",
+      "render --engine golden --volume DIR/trunc.raw --dims -3,10,10 --out OUT",
+      "render --engine golden --volume DIR/trunc.raw --dims 100000,100000,100000 --out OUT",
+      "render --engine golden --volume DIR/bad.nrrd --out OUT",
+      "render --engine golden --volume DIR/v.xyz --out OUT",
+      "GOOD --theta nan",
+      "GOOD --phi inf",
+      "GOOD --phi 181",
+      "GOOD --threshold 256",
+      "GOOD --threshold -1",
+      "GOOD --mode shiny",
+      "GOOD --engine fast",
+      "GOOD --image-size 0x",
+      "GOOD --repeat 0",
+      "GOOD --tf 10,5,0.5",
+      "GOOD --window 5,5",
+      "render --engine golden --volume DIR/v.nrrd --out DIR/img.bmp",
+      "render --engine golden --volume DIR/v.nrrd --out /nonexistent/dir/img.png",
+      "GOOD --stats /nonexistent/dir/s.json",
+      "phantom --kind teapot --out DIR/p.nrrd",
+      "phantom --kind sphere --size 0 --out DIR/p.nrrd",
+      "phantom --kind sphere --size 12 --out DIR/p.qqq",
+      "render --volume phantom:spheres:0 --engine golden --out OUT",
+      "camera --theta 0 --phi -1",
+      "nosuchcommand",
+  };
+  for (std::string c : cases) {
+    auto replace = [&](const std::string& from, const std::string& to) {
+      for (size_t pos; (pos = c.find(from)) != std::string::npos;) c.replace(pos, from.size(), to);
+    };
+    replace("GOOD", good);
+    replace("OUT", out);
+    replace("DIR", d);
+    INFO(c);
+    Run r = vrsim(c, t.path);
+    CHECK(r.status == 2);
+    CHECK(countLines(r.err) >= 1);
+    CHECK(!r.err.empty());
+    CHECK_FALSE(fs::exists(out));
+    CHECK_FALSE(fs::exists(d + "/p.nrrd"));
+    CHECK_FALSE(fs::exists(d + "/img.bmp"));
+    // Nothing half-written is left behind either.
+    for (auto& e : fs::directory_iterator(t.path))
+      CHECK(e.path().filename().string().find(".vrtmp") == std::string::npos);
+  }
+}
+
+TEST_CASE("cli: engines not built yet say so and exit 2", "[cli]") {
+  TempDir t;
+  const std::string d = t.path.string();
+  for (const char* e : {"cycle", "rtl"}) {
+    Run r = vrsim(std::string("render --volume phantom:sphere:12 --engine ") + e + " --out " + d +
+                      "/x.png",
+                  t.path);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("not built yet") != std::string::npos);
+    CHECK_FALSE(fs::exists(d + "/x.png"));
+  }
+  Run r = vrsim("sweep --set n=32 --out " + d + "/s.csv", t.path);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("not built yet") != std::string::npos);
+}
+
+TEST_CASE("cli: render, stats and repeat; the same inputs give the same bytes", "[cli]") {
+  TempDir t;
+  const std::string d = t.path.string();
+  for (const char* engine : {"golden", "arch"})
+    for (const char* mode : {"surface", "composite", "mip"}) {
+      INFO(engine << " " << mode);
+      std::string args = std::string("render --volume phantom:spheres:40 --theta 45 --phi 45 ") +
+                         "--engine " + engine + " --mode " + mode;
+      REQUIRE(vrsim(args + " --out " + d + "/a.png --stats " + d + "/a.json --repeat 3", t.path)
+                  .status == 0);
+      REQUIRE(vrsim(args + " --out " + d + "/b.png", t.path).status == 0);
+      CHECK(slurpBytes(d + "/a.png") == slurpBytes(d + "/b.png"));
+      std::string stats = slurpBytes(d + "/a.json");
+      for (const char* key : {"\"engine\"", "\"image_width\": 60", "\"image_height\": 60",
+                              "\"wall_s\"", "\"render_wall_s\""})
+        CHECK(stats.find(key) != std::string::npos);
+    }
+}
+
+TEST_CASE("cli: camera prints the decomposition's axes", "[cli]") {
+  TempDir t;
+  Run r = vrsim("camera --theta 0 --phi 90", t.path);
+  REQUIRE(r.status == 0);
+  // Looking from +x: right is +y, up is +z (docs/architecture.md, the table); cos(90 deg)
+  // is 6e-17 in double, hence the margin.
+  auto j = nlohmann::json::parse(r.out);
+  const double expected[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const char* keys[3] = {"e", "u", "v"};
+  for (int k = 0; k < 3; ++k)
+    for (int a = 0; a < 3; ++a) CHECK(std::abs(j[keys[k]][a].get<double>() - expected[k][a]) < 1e-12);
+  Run table = vrsim("camera --table", t.path);
+  REQUIRE(table.status == 0);
+  CHECK(table.out.find("\"-z\"") != std::string::npos);
+}
