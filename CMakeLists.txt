@@ -87,9 +87,32 @@ target_link_libraries(volpack_bench PRIVATE ${VOLPACK_LIBRARY} m)
 add_library(vr_systemc STATIC model/warp_pe.cpp model/ray_pe.cpp model/warp_array_rtl.cpp
   model/ray_array_rtl.cpp tb/trace.cpp)
 target_link_libraries(vr_systemc PUBLIC vr_model PkgConfig::SYSTEMC)
+# One executable per testbench: sc_main elaborates once and runs a Catch2 session; one ctest
+# entry per process (SystemC cannot elaborate twice in one process).
 foreach(vrsim_tb warp_pe_tb ray_pe_tb warp_array_rtl_tb ray_array_rtl_tb)
   add_executable(${vrsim_tb} tb/${vrsim_tb}.cpp)
   target_link_libraries(${vrsim_tb} PRIVATE vr_systemc Catch2::Catch2)
 endforeach()
 add_test(NAME warp_pe_tb COMMAND warp_pe_tb)
 add_test(NAME ray_pe_tb COMMAND ray_pe_tb)
+add_test(NAME warp_array_rtl_tb_n16 COMMAND warp_array_rtl_tb --n 16)
+add_test(NAME warp_array_rtl_tb_n32 COMMAND warp_array_rtl_tb --n 32)
+add_test(NAME warp_array_rtl_tb_crop COMMAND warp_array_rtl_tb --n 12 --rows 10)
+add_test(NAME ray_array_rtl_tb_n16 COMMAND ray_array_rtl_tb --n 16)
+add_test(NAME ray_array_rtl_tb_n16_passes COMMAND ray_array_rtl_tb --n 16 --ray-width 10)
+add_test(NAME ray_array_rtl_tb_n32 COMMAND ray_array_rtl_tb --n 32 --views 45:45,200:140)
+# Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must
+# name signals the dump holds (skipped, exit 77, without vcd2fst).
+foreach(vrsim_array warp ray)
+  set(vrsim_vcd ${CMAKE_BINARY_DIR}/waveforms/${vrsim_array}16.vcd)
+  add_test(NAME ${vrsim_array}_array_rtl_vcd
+    COMMAND bash ${CMAKE_SOURCE_DIR}/tb/check_vcd.sh ${vrsim_vcd}
+      ${CMAKE_SOURCE_DIR}/docs/waveforms/${vrsim_array}_pe.gtkw
+      $<TARGET_FILE:${vrsim_array}_array_rtl_tb> --n 16 --views paper --vcd ${vrsim_vcd}
+      --trace all [spheres])
+  set_tests_properties(${vrsim_array}_array_rtl_vcd PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+set_tests_properties(warp_pe_tb ray_pe_tb warp_array_rtl_tb_n16 warp_array_rtl_tb_n32
+  warp_array_rtl_tb_crop ray_array_rtl_tb_n16 ray_array_rtl_tb_n16_passes ray_array_rtl_tb_n32
+  warp_array_rtl_vcd ray_array_rtl_vcd PROPERTIES LABELS systemc
+  ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")

@@ -1,12 +1,14 @@
 // Resolving and checking the formats against a size.
 #include "model/formats.h"
 
+#include <algorithm>
+
 #include "stimuli/errors.h"
 
 namespace vr {
 
 int bitsFor(int64_t v) {
-  int b = 0;
+  int b = 1;
   while ((int64_t(1) << b) < v) ++b;
   return b;
 }
@@ -21,7 +23,9 @@ ResolvedFormats resolveFormats(const Formats& f, int n, int width, int height) {
   if (n < 2) fail("the volume must be at least 2 voxels along its largest axis");
   if (width < 1 || height < 1) fail("the image must be at least 1 x 1");
   if (r.coordBits == 0) r.coordBits = bitsFor(n);
-  if (r.rowBits == 0) r.rowBits = bitsFor(height);
+  // Rows: the image's, or the 3n/2 a column turned by 45 degrees spans if that is more, so
+  // that V_y can hold the target of a voxel that falls outside a small image (it is cropped).
+  if (r.rowBits == 0) r.rowBits = bitsFor(std::max<int64_t>(height, (3 * int64_t(n) + 1) / 2));
   if (r.coordBits < 1 || r.coordBits > 15) fail("coordinate bits must lie in 1..15");
   if ((int64_t(1) << r.coordBits) < n)
     fail(std::to_string(r.coordBits) + "-bit coordinates cannot hold a volume of " +

@@ -13,7 +13,7 @@ struct Formats {
   // Bits of a voxel coordinate (the memory incrementor's x, y, z; V_x and V_z in the ray
   // array). 0: the narrowest that holds the volume (8 for 256^3).
   int coordBits = 0;
-  // Bits of a warp row (Y_pe, V_y). 0: the narrowest that holds the image height.
+  // Bits of a warp row (Y_pe, V_y). 0: the narrowest that holds the image height and 3n/2.
   int rowBits = 0;
   // Fraction bits of each warp row's V_y accumulator (two registers and an adder per row).
   int warpFracBits = 16;
@@ -40,7 +40,7 @@ struct ResolvedFormats : Formats {
 // wraps silently).
 ResolvedFormats resolveFormats(const Formats& f, int n, int width, int height);
 
-// Bits needed to hold 0..v-1.
+// Bits needed to hold 0..v-1 (at least 1).
 int bitsFor(int64_t v);
 
 }  // namespace vr

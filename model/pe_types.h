@@ -62,14 +62,14 @@ inline WarpPeWidths warpPeWidths(const ResolvedFormats& f) {
 // up to one cell either way: rayFracBits + 2 bits signed. R_xf, R_zf (and pv.fx, pv.fz):
 // the fraction less 1/2, rayFracBits bits signed. V_x, V_z: coordBits unsigned.
 struct RayPeWidths {
-  int voxel = 8;     // V_a, V_b, V_c
-  int coord = 5;     // V_x, V_z
-  int frac = 8;      // R_xf, R_zf, pv.fx, pv.fz
-  int reg = 15;      // R_x, R_z (and the adders)
-  int inc = 10;      // x_inc, z_inc
-  int pixel = 6;     // the pixel column, pv.pixel
-  int extent = 6;    // l_x, l_z: the volume's extent, 1 .. 2^coordBits
-  int slots = 2;     // intersection slots pv1, pv2 (, ...)
+  int voxel = 8;   // V_a, V_b, V_c
+  int coord = 5;   // V_x, V_z
+  int frac = 8;    // R_xf, R_zf, pv.fx, pv.fz
+  int reg = 15;    // R_x, R_z (and the adders)
+  int inc = 10;    // x_inc, z_inc
+  int pixel = 6;   // the pixel column, pv.pixel
+  int extent = 6;  // l_x, l_z: the volume's extent, 1 .. 2^coordBits
+  int slots = 2;   // intersection slots pv1, pv2 (, ...)
 };
 
 inline RayPeWidths rayPeWidths(const ResolvedFormats& f) {

@@ -15,8 +15,7 @@ std::string indexed(const char* base, int a, int b) {
 }
 }  // namespace
 
-RayArrayRtl::RayArrayRtl(const sc_module_name& name, int rows, int cols,
-                         const ResolvedFormats& fmt)
+RayArrayRtl::RayArrayRtl(const sc_module_name& name, int rows, int cols, const ResolvedFormats& fmt)
     : sc_module(name),
       clk("clk"),
       load("load"),

@@ -12,7 +12,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <systemc>
 
 #include "model/formats.h"
@@ -36,8 +35,7 @@ class RayArrayRtl : public sc_core::sc_module {
   sc_core::sc_vector<sc_core::sc_out<RayStreamSlot>> out;  // per row, out of PE 0
 
   SC_HAS_PROCESS(RayArrayRtl);
-  RayArrayRtl(const sc_core::sc_module_name& name, int rows, int cols,
-              const ResolvedFormats& fmt);
+  RayArrayRtl(const sc_core::sc_module_name& name, int rows, int cols, const ResolvedFormats& fmt);
 
   int rows() const { return rows_; }
   int cols() const { return cols_; }

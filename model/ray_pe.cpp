@@ -18,6 +18,8 @@ RayPe::RayPe(const sc_module_name& name, const RayPeWidths& w)
       ld_in("ld_in"),
       r("r"),
       eq("eq"),
+      r_xi("r_xi"),
+      r_zi("r_zi"),
       r_xf("r_xf"),
       r_zf("r_zf"),
       widths(w) {
@@ -42,8 +44,8 @@ void RayPe::clock() {
   }
   RayLoad regs = r.read();
   RayStreamSlot s = in.read();
-  const RayPeConfig c{regs.dx, regs.dz, regs.pixel, int(l_x.read()), int(l_z.read()),
-                      widths.frac, widths.slots};
+  const RayPeConfig c{regs.dx,         regs.dz,     regs.pixel,  int(l_x.read()),
+                      int(l_z.read()), widths.frac, widths.slots};
   taken = rayPeStep(regs.ray, c, s, counters);
   checkWidths(regs, s);
   r.write(regs);
@@ -55,6 +57,8 @@ void RayPe::compare() {
   const RayStreamSlot& s = in.read();
   eq.write(s.valid && ray.active && cellOf(ray.rx, widths.frac) == s.vx &&
            cellOf(ray.rz, widths.frac) == s.vz);
+  r_xi.write(cellOf(ray.rx, widths.frac));
+  r_zi.write(cellOf(ray.rz, widths.frac));
   r_xf.write(fractionOf(ray.rx, widths.frac));
   r_zf.write(fractionOf(ray.rz, widths.frac));
 }
@@ -96,6 +100,8 @@ void RayPe::start_of_simulation() {
   traceRayLoad(tf_, ld_in.read(), p + "ld_in.", widths);
   traceRayLoad(tf_, r.read(), p, widths);
   sc_trace(tf_, eq.read(), p + "eq");
+  sc_trace(tf_, r_xi.read(), p + "r_xi", widths.reg - widths.frac);
+  sc_trace(tf_, r_zi.read(), p + "r_zi", widths.reg - widths.frac);
   sc_trace(tf_, r_xf.read(), p + "r_xf", widths.frac);
   sc_trace(tf_, r_zf.read(), p + "r_zf", widths.frac);
   traceRayStreamSlot(tf_, out.read(), p, widths);

@@ -17,7 +17,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <systemc>
 
 #include "model/pe_types.h"
@@ -45,11 +44,12 @@ class RayPe : public sc_core::sc_module {
   // ld_in).
   sc_core::sc_out<RayLoad> r;
 
-  // The first comparator's result and the fractions R_xf, R_zf it would pass on
-  // (combinational from the ray registers and the passing voxel; for the waveform: the
-  // registers' next value comes from rayPeStep, which holds the same comparators).
+  // The first comparator's result, the integer parts R_xi, R_zi it compares with V_x, V_z
+  // and the fractions R_xf, R_zf it would pass on (combinational from the ray registers and
+  // the passing voxel; for the waveform: the registers' next value comes from rayPeStep,
+  // which holds the same comparators).
   sc_core::sc_signal<bool> eq;
-  sc_core::sc_signal<int32_t> r_xf, r_zf;
+  sc_core::sc_signal<int32_t> r_xi, r_zi, r_xf, r_zf;
 
   const RayPeWidths widths;
 

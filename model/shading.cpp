@@ -76,9 +76,9 @@ void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTable
   const int64_t dPlane = (planeInterp * 16 + (int64_t(1) << (F - 1))) >> F;
   // Into the rotated frame (Q14): a plane step is 1/cos tX along z, a row step moves
   // tan tX along z, so gz = dPlane cos tX and gy = dRow - tan tX gz.
-  const int64_t gx = dCol << 14;
+  const int64_t gx = dCol * 16384;
   const int64_t gz = dPlane * fs.cosX14;
-  const int64_t gy = (dRow << 14) - ((fs.tanX14 * gz) >> 14);
+  const int64_t gy = dRow * 16384 - ((fs.tanX14 * gz) >> 14);
   const int64_t norm2 = gx * gx + gy * gy + gz * gz;
   // N.e with N = -g/|g| and e = -(sin tY, 0, cos tY): N.e = (gx sin tY + gz cos tY) / |g|.
   // The divider and square root are one exactly rounded float unit.

@@ -12,7 +12,6 @@
 #pragma once
 
 #include <string>
-
 #include <systemc>
 
 #include "model/pe_types.h"
@@ -97,8 +96,7 @@ inline void sc_trace(sc_core::sc_trace_file* tf, const WarpCompare& c, const std
 inline void sc_trace(sc_core::sc_trace_file* tf, const Intersection& i, const std::string& name) {
   traceIntersection(tf, i, name + ".", nativeRayWidths());
 }
-inline void sc_trace(sc_core::sc_trace_file* tf, const RayStreamSlot& s,
-                     const std::string& name) {
+inline void sc_trace(sc_core::sc_trace_file* tf, const RayStreamSlot& s, const std::string& name) {
   traceRayStreamSlot(tf, s, name + ".", nativeRayWidths());
 }
 inline void sc_trace(sc_core::sc_trace_file* tf, const RayRegs& r, const std::string& name) {

@@ -13,7 +13,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <systemc>
 
 #include "model/formats.h"
@@ -62,10 +61,10 @@ class WarpArrayRtl : public sc_core::sc_module {
   sc_core::sc_vector<WarpPe> pe;
 
  private:
-  sc_core::sc_vector<sc_core::sc_signal<WarpVoxel>> v;      // PE registers, stages 0..n-2
-  sc_core::sc_vector<sc_core::sc_signal<WarpCompare>> cmp;  // PE comparators, every stage
+  sc_core::sc_vector<sc_core::sc_signal<WarpVoxel>> v;         // PE registers, stages 0..n-2
+  sc_core::sc_vector<sc_core::sc_signal<WarpCompare>> cmp;     // PE comparators, every stage
   sc_core::sc_vector<sc_core::sc_signal<WarpCompare>> in_cmp;  // the entering column's
-  sc_core::sc_signal<WarpVoxel> none;                       // beyond the edge rows
+  sc_core::sc_signal<WarpVoxel> none;                          // beyond the edge rows
   sc_core::sc_signal<WarpCompare> none_cmp;
   uint64_t cropped_ = 0;
   sc_core::sc_trace_file* tf_ = nullptr;

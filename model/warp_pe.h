@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <systemc>
 
 #include "model/pe_types.h"

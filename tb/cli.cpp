@@ -77,6 +77,17 @@ Mode parseMode(const std::string& s) {
   throw InputError("unknown mode '" + s + "' (surface, composite or mip)");
 }
 
+// --tf LO,HI,ALPHA, if given.
+void applyTransferFunction(const std::vector<double>& tf, TransferFunction& out) {
+  if (tf.empty()) return;
+  if (tf.size() != 3) throw InputError("--tf takes LO,HI,ALPHA");
+  if (!(tf[0] >= 0 && tf[1] <= 255 && tf[0] <= tf[1] && tf[2] >= 0 && tf[2] <= 1))
+    throw InputError("--tf needs 0 <= LO <= HI <= 255 and ALPHA in [0, 1]");
+  out.lo = float(tf[0]);
+  out.hi = float(tf[1]);
+  out.alphaMax = float(tf[2]);
+}
+
 // "phantom:KIND[:N]" names a generated volume; anything else is a file.
 Volume loadVolume(const std::string& spec, const ReadOptions& opts) {
   const std::string prefix = "phantom:";
@@ -124,14 +135,7 @@ int runRender(const RenderArgs& a) {
   if (!(a.step > 0) || !std::isfinite(a.step) || a.step > 16)
     throw InputError("step must lie in (0, 16] voxels");
   p.step = float(a.step);
-  if (!a.tf.empty()) {
-    if (a.tf.size() != 3) throw InputError("--tf takes LO,HI,ALPHA");
-    if (!(a.tf[0] >= 0 && a.tf[1] <= 255 && a.tf[0] <= a.tf[1] && a.tf[2] >= 0 && a.tf[2] <= 1))
-      throw InputError("--tf needs 0 <= LO <= HI <= 255 and ALPHA in [0, 1]");
-    p.tf.lo = float(a.tf[0]);
-    p.tf.hi = float(a.tf[1]);
-    p.tf.alphaMax = float(a.tf[2]);
-  }
+  applyTransferFunction(a.tf, p.tf);
   p.tf.gradientWeighted = a.gradientOpacity;
   if (a.ambient >= 0) p.shading.ambient = float(a.ambient);
   if (a.diffuse >= 0) p.shading.diffuse = float(a.diffuse);
@@ -277,12 +281,7 @@ int runCompare(const CompareArgs& a) {
   p.mode = parseMode(a.mode);
   if (a.threshold < 0 || a.threshold > 255) throw InputError("threshold must lie in 0..255");
   p.threshold = a.threshold;
-  if (!a.tf.empty()) {
-    if (a.tf.size() != 3) throw InputError("--tf takes LO,HI,ALPHA");
-    p.tf.lo = float(a.tf[0]);
-    p.tf.hi = float(a.tf[1]);
-    p.tf.alphaMax = float(a.tf[2]);
-  }
+  applyTransferFunction(a.tf, p.tf);
   if (a.views < 0 || a.views > 100000) throw InputError("--views must lie in 0..100000");
   if (lowerExtension(a.out) != ".csv") throw InputError("--out must name a .csv file");
   checkOutputPath(a.out, "CSV");

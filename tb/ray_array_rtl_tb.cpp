@@ -10,18 +10,16 @@
 //                    [--seed S] [--vcd FILE] [--trace SPEC] [Catch2 options]
 //   LIST: paper, quick, sweep (the default) or T:P,T:P,... in degrees.
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <deque>
 #include <map>
 #include <memory>
 #include <random>
 #include <sstream>
+#include <systemc>
 #include <tuple>
 #include <vector>
-
-#include <systemc>
 
 #include "model/dsp_initialiser.h"
 #include "model/memory.h"
@@ -48,9 +46,9 @@ struct Beat {
   bool load = false;
   bool checkLoad = false;  // the last load clock of a pass: check every PE's registers after
   int pass = -1, z = -1, x = -1;
-  std::vector<RayLoad> ld;              // per row (load)
-  std::vector<RayStreamSlot> in;        // per row (stream)
-  std::vector<RayStreamSlot> expected;  // per row (stream)
+  std::vector<RayLoad> ld;                   // per row (load)
+  std::vector<RayStreamSlot> in;             // per row (stream)
+  std::vector<RayStreamSlot> expected;       // per row (stream)
   std::vector<std::vector<RayLoad>> loaded;  // [row][x] after this clock (checkLoad)
 };
 
@@ -64,15 +62,24 @@ class RayTop : public sc_module {
   RayArrayRtl ray;
 
   std::deque<Beat> queue;
-  std::vector<std::vector<RayStreamSlot>> left;    // [row]: every real slot that left PE 0
+  std::vector<std::vector<RayStreamSlot>> left;  // [row]: every real slot that left PE 0
   uint64_t cycle = 0, realChecked = 0, idleChecked = 0, loadsChecked = 0;
   int phase = 0, pass = -1, plane = -1, column = -1;  // of the beat entering (waveform)
 
   SC_HAS_PROCESS(RayTop);
   RayTop(const sc_module_name& name, int rows, int cols, const ResolvedFormats& fmt)
-      : sc_module(name), clk("clk"), load("load"), l_x("l_x"), l_z("l_z"),
-        in("in", size_t(rows)), out("out", size_t(rows)), ld_in("ld_in", size_t(rows)),
-        ray("ray", rows, cols, fmt), left(size_t(rows)), rows_(rows), cols_(cols) {
+      : sc_module(name),
+        clk("clk"),
+        load("load"),
+        l_x("l_x"),
+        l_z("l_z"),
+        in("in", size_t(rows)),
+        out("out", size_t(rows)),
+        ld_in("ld_in", size_t(rows)),
+        ray("ray", rows, cols, fmt),
+        left(size_t(rows)),
+        rows_(rows),
+        cols_(cols) {
     ray.clk(clk);
     ray.load(load);
     ray.l_x(l_x);
@@ -138,8 +145,10 @@ class RayTop : public sc_module {
     for (int y = 0; y < rows_; ++y) {
       const RayStreamSlot got = out[y].read();
       const RayStreamSlot want = real ? b.expected[y] : RayStreamSlot{};
-      if (got != want) bad << "\n  row " << y << ": expected " << want << "\n         got " << got;
-      else if (real) left[y].push_back(got);
+      if (got != want)
+        bad << "\n  row " << y << ": expected " << want << "\n         got " << got;
+      else if (real)
+        left[y].push_back(got);
     }
     if (!bad.str().empty()) {
       std::ostringstream m;
@@ -236,7 +245,8 @@ bool runFrame(const Volume& world, const tb::View& v) {
   for (int first = 0; first < W; first += C, ++passes) {
     const int last = std::min(W, first + C) - 1;
     // Load: the word for PE 0 first, so that after C clocks PE x holds pixel first + x.
-    std::vector<std::vector<RayLoad>> loaded(static_cast<size_t>(H), std::vector<RayLoad>(size_t(C)));
+    std::vector<std::vector<RayLoad>> loaded(static_cast<size_t>(H),
+                                             std::vector<RayLoad>(size_t(C)));
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < C; ++x)
         if (first + x <= last)
@@ -271,9 +281,9 @@ bool runFrame(const Volume& world, const tb::View& v) {
           fill(s, y);
           b.expected[y] = emitted[y][next];
           if (b.expected[y].vx != s.vx || b.expected[y].vz != s.vz)
-            FAIL("streamRowThroughPes streams voxel (" << b.expected[y].vx << ", "
-                 << b.expected[y].vz << ") where the memory reads (" << s.vx << ", " << s.vz
-                 << ")");
+            FAIL("streamRowThroughPes streams voxel ("
+                 << b.expected[y].vx << ", " << b.expected[y].vz << ") where the memory reads ("
+                 << s.vx << ", " << s.vz << ")");
         }
         ++next;
         top.queue.push_back(std::move(b));
@@ -311,12 +321,13 @@ bool runFrame(const Volume& world, const tb::View& v) {
   for (int y = 0; y < H; ++y) {
     std::map<int, std::vector<Event>> fromWalk, fromRtl;
     RowCounters rc;
-    walkRow(fs, y, scratch, rc,
-            [&](int j, int x, int z, int fx, int fz, bool kept) {
-              if (kept) fromWalk[j].emplace_back(x, z, fx, fz);
-              return true;
-            },
-            [](int) {});
+    walkRow(
+        fs, y, scratch, rc,
+        [&](int j, int x, int z, int fx, int fz, bool kept) {
+          if (kept) fromWalk[j].emplace_back(x, z, fx, fz);
+          return true;
+        },
+        [](int) {});
     for (const RayStreamSlot& s : top.left[y])
       for (int k = 0; k < kMaxPvSlots; ++k)
         if (s.pv[k].valid) fromRtl[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
@@ -387,9 +398,8 @@ int sc_main(int argc, char* argv[]) {
     clk = std::make_unique<sc_clock>("clk", setup.period);
     top = std::make_unique<RayTop>("top", setup.image, setup.fmt.rayWidth, setup.fmt);
     top->clk(*clk);
-    tracer = std::make_unique<tb::Tracer>(vcd, spec);
+    tracer = std::make_unique<tb::Tracer>(vcd, spec, std::vector<std::string>{"ray"});
     const int traced = tracer->add(top->ray);
-    tracer->checkSpec();
     if (tracer->enabled()) {
       sc_trace(tracer->file(), top->cycle, "top.cycle", 32);
       sc_trace(tracer->file(), top->phase, "top.phase", 2);
@@ -407,12 +417,12 @@ int sc_main(int argc, char* argv[]) {
 
   const int failed = session.run();
   const double us = sc_time_stamp().to_seconds() * 1e6;
-  std::cout << "ray_array_rtl_tb: " << setup.image << " rows x " << setup.fmt.rayWidth
-            << " PEs (" << setup.image * setup.fmt.rayWidth << " PEs, image " << setup.image
-            << " wide) at " << mhz << " MHz: " << setup.frames << " frames ("
-            << setup.skipped << " views skipped), " << setup.passes << " passes, "
-            << top->realChecked << " voxel slots x " << setup.image << " rows and "
-            << top->idleChecked << " idle clocks checked cycle by cycle, " << top->loadsChecked
+  std::cout << "ray_array_rtl_tb: " << setup.image << " rows x " << setup.fmt.rayWidth << " PEs ("
+            << setup.image * setup.fmt.rayWidth << " PEs, image " << setup.image << " wide) at "
+            << mhz << " MHz: " << setup.frames << " frames (" << setup.skipped
+            << " views skipped), " << setup.passes << " passes, " << top->realChecked
+            << " voxel slots x " << setup.image << " rows and " << top->idleChecked
+            << " idle clocks checked cycle by cycle, " << top->loadsChecked
             << " loads checked PE by PE, over " << top->cycle << " clocks (" << us
             << " us simulated); " << setup.samples << " samples (" << setup.lost
             << " lost to full slots), as the arch model finds\n";

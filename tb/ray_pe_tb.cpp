@@ -6,16 +6,14 @@
 //
 //   ray_pe_tb [--stimuli N] [--seed S] [--mhz F] [--vcd FILE] [Catch2 options]
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <deque>
 #include <memory>
 #include <random>
 #include <sstream>
-#include <vector>
-
 #include <systemc>
+#include <vector>
 
 #include "model/formats.h"
 #include "model/ray_array.h"
@@ -137,8 +135,8 @@ class RayPeBench : public sc_module {
     } else {
       e.r = state_;
       e.out = p.stim.in;
-      const RayPeConfig c{state_.dx, state_.dz, state_.pixel, p.stim.lx, p.stim.lz, F(),
-                          pe.widths.slots};
+      const RayPeConfig c{state_.dx, state_.dz, state_.pixel,   p.stim.lx,
+                          p.stim.lz, F(),       pe.widths.slots};
       e.taken = rayPeStep(e.r.ray, c, e.out, counters_);
     }
     state_ = e.r;
@@ -156,8 +154,8 @@ class RayPeBench : public sc_module {
              cellOf(e.r.ray.rz, F()) == s.vz;
       e.rxf = fractionOf(e.r.ray.rx, F());
       e.rzf = fractionOf(e.r.ray.rz, F());
-      const RayOut got{r.read(), out.read(), pe.taken, pe.eq.read(), pe.r_xf.read(),
-                       pe.r_zf.read()};
+      const RayOut got{r.read(),     out.read(),     pe.taken,
+                       pe.eq.read(), pe.r_xf.read(), pe.r_zf.read()};
       if (got != e || !sameCounters(pe.counters, counters_)) {
         std::ostringstream m;
         m << pe.name() << " cycle " << pending_.cycle << ": registers before " << pending_.before
@@ -172,8 +170,10 @@ class RayPeBench : public sc_module {
       if (pending_.kind == Kind::Random) {
         ++randomChecked;
         const RayStim& t = pending_.stim;
-        if (t.load) ++loads;
-        else if (t.in.valid && pending_.before.ray.active && e.taken == 0) ++misses;
+        if (t.load)
+          ++loads;
+        else if (t.in.valid && pending_.before.ray.active && e.taken == 0)
+          ++misses;
         if (e.taken == 1) ++took1;
         if (e.taken == 2) ++took2;
         if (counters_.samplesLost != lostSeen_) ++lost;
@@ -235,10 +235,14 @@ class RayPeBench : public sc_module {
       l.ray.active = uni(0, 9) != 0;
       auto inc = [&](bool forward) {
         switch (uni(0, 5)) {
-          case 0: return uni(1, std::max(1, one / 4)) * (uni(0, 1) ? 1 : -1);  // many a voxel
-          case 1: return uni(0, 1) ? one : -one;
-          case 2: return 0;
-          default: return forward ? uni(one / 2, one) : uni(-one, one);
+          case 0:
+            return uni(1, std::max(1, one / 4)) * (uni(0, 1) ? 1 : -1);  // many a voxel
+          case 1:
+            return uni(0, 1) ? one : -one;
+          case 2:
+            return 0;
+          default:
+            return forward ? uni(one / 2, one) : uni(-one, one);
         }
       };
       l.dx = inc(false);
@@ -276,8 +280,8 @@ class RayPeBench : public sc_module {
   Kind driven_ = Kind::Idle;
   Pending pending_;
   bool havePending_ = false;
-  RayLoad state_;            // the arch model's copy of the PE's ray registers
-  RayPeCounters counters_;   // and of its counters
+  RayLoad state_;           // the arch model's copy of the PE's ray registers
+  RayPeCounters counters_;  // and of its counters
   uint64_t lostSeen_ = 0, thirdSeen_ = 0;
   uint16_t lx_ = 10, lz_ = 10;
   sc_time lastRise_ = SC_ZERO_TIME;
@@ -391,9 +395,8 @@ TEST_CASE("ray PE: two samples in one voxel in one clock; a third is counted, no
 }
 
 TEST_CASE("ray PE: a ray that leaves the volume goes inactive and samples no more") {
-  std::vector<RayOut> o =
-      apply({loadOf(9 * kOne + 250, 9 * kOne + 250, 100, 256, 1), voxelAt(9, 9), voxelAt(10, 10),
-             voxelAt(9, 9)});
+  std::vector<RayOut> o = apply({loadOf(9 * kOne + 250, 9 * kOne + 250, 100, 256, 1), voxelAt(9, 9),
+                                 voxelAt(10, 10), voxelAt(9, 9)});
   CHECK(o[1].taken == 1);
   CHECK(o[1].r.ray == RayRegs{10 * kOne + 94, 10 * kOne + 250, false});
   CHECK(o[2].taken == 0);
@@ -425,8 +428,8 @@ TEST_CASE("ray PE: an inactive ray or an empty slot does nothing") {
 }
 
 TEST_CASE("ray PE: the stream registers shift one voxel a clock") {
-  std::vector<RayOut> o = apply({loadOf(0, 0, 0, 0, 0, false), voxelAt(1, 1, 10),
-                                 voxelAt(2, 1, 20), voxelAt(3, 1, 30)});
+  std::vector<RayOut> o = apply(
+      {loadOf(0, 0, 0, 0, 0, false), voxelAt(1, 1, 10), voxelAt(2, 1, 20), voxelAt(3, 1, 30)});
   for (int k = 1; k <= 3; ++k) {
     CHECK(o[k].out == voxelAt(k, 1, 10 * k).in);
     CHECK(o[k].out.va == 10 * k);
@@ -477,11 +480,13 @@ int sc_main(int argc, char* argv[]) {
   sc_clock clk("clk", setup.period);
   // Formats: the paper's 8 fraction bits and two slots (32^3, and 256^3 with its 18-bit
   // registers), then fewer fraction bits with one slot and with four.
-  struct Config { int n, width, fracBits, slots; };
+  struct Config {
+    int n, width, fracBits, slots;
+  };
   std::vector<std::unique_ptr<RayPeBench>> benches;
   int k = 0;
-  for (Config c : {Config{32, 48, 8, 2}, Config{256, 384, 8, 2}, Config{16, 24, 6, 1},
-                   Config{64, 96, 4, 4}}) {
+  for (Config c :
+       {Config{32, 48, 8, 2}, Config{256, 384, 8, 2}, Config{16, 24, 6, 1}, Config{64, 96, 4, 4}}) {
     Formats f;
     f.rayFracBits = c.fracBits;
     f.pvSlots = c.slots;
@@ -514,7 +519,8 @@ int sc_main(int argc, char* argv[]) {
         << b->misses << ", 1/2 samples " << b->took1 << "/" << b->took2 << ", lost " << b->lost
         << ", third due " << b->third << ", left " << b->left << ")";
   }
-  std::cout << "ray_pe_tb: " << total << " random stimuli checked (" << per.str() << "), "
-            << setup.benches[0]->cycle << " clocks at " << mhz << " MHz\n";
+  std::cout << "ray_pe_tb: random stimuli " << per.str() << "; " << setup.benches[0]->cycle
+            << " clocks at " << mhz << " MHz\n"
+            << total << " random stimuli checked\n";
   return tb::exitStatus(failed);
 }

@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <iostream>
 #include <string>
-
 #include <systemc>
 
 namespace vr::tb {
@@ -32,9 +31,7 @@ inline void mismatch(const std::string& what) {
   if (!stopped()) sc_core::sc_stop();
 }
 
-inline sc_core::sc_time periodOf(double mhz) {
-  return sc_core::sc_time(1e3 / mhz, sc_core::SC_NS);
-}
+inline sc_core::sc_time periodOf(double mhz) { return sc_core::sc_time(1e3 / mhz, sc_core::SC_NS); }
 
 // Advance `cycles` clocks of `period` (nothing once a scoreboard stopped the simulation).
 inline void runCycles(uint64_t cycles, const sc_core::sc_time& period) {

@@ -1,8 +1,12 @@
 // Trace specs and the VCD file.
 #include "tb/trace.h"
 
+#include <sysc/tracing/sc_tracing_ids.h>
+
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <fstream>
 
 #include "model/ray_array_rtl.h"
 #include "model/ray_pe.h"
@@ -134,60 +138,71 @@ void TraceSpec::checkArrays(const std::vector<std::string>& known) const {
   }
 }
 
-Tracer::Tracer(const std::string& vcdPath, const std::string& spec)
+Tracer::Tracer(const std::string& vcdPath, const std::string& spec,
+               const std::vector<std::string>& arrays)
     : spec_(spec.empty() ? std::string("all") : spec) {
+  if (!arrays.empty()) spec_.checkArrays(arrays);
   if (vcdPath.empty()) return;
-  std::string base = vcdPath;
-  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0)
-    base.resize(base.size() - 4);
-  path_ = base + ".vcd";
-  tf_ = sc_core::sc_create_vcd_trace_file(base.c_str());
-  if (!tf_) throw InputError("cannot create the waveform " + path_);
-  tf_->set_time_unit(1, sc_core::SC_PS);
+  base_ = vcdPath;
+  if (base_.size() > 4 && base_.compare(base_.size() - 4, 4, ".vcd") == 0)
+    base_.resize(base_.size() - 4);
+  path_ = base_ + ".vcd";
+  // Fail now, with a message, rather than inside the simulation.
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::path(path_).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  if (!std::ofstream(path_)) throw InputError("cannot write the waveform " + path_);
 }
 
 Tracer::~Tracer() {
   if (tf_) sc_core::sc_close_vcd_trace_file(tf_);
 }
 
+sc_core::sc_trace_file* Tracer::file() {
+  if (tf_ || path_.empty()) return tf_;
+  tf_ = sc_core::sc_create_vcd_trace_file(base_.c_str());
+  if (!tf_) throw InputError("cannot create the waveform " + path_);
+  // The timescale: 1 ps resolves both clocks (26.316 ns, 40 ns); no "unit set" note.
+  sc_core::sc_report_handler::set_actions(sc_core::SC_ID_TRACING_TIMESCALE_UNIT_, sc_core::SC_INFO,
+                                          sc_core::SC_DO_NOTHING);
+  tf_->set_time_unit(1, sc_core::SC_PS);
+  return tf_;
+}
+
 int Tracer::add(WarpArrayRtl& a, const std::string& array) {
-  arrays_.push_back(array);
   spec_.validate(array, "stage", a.stages(), "row", a.rows());
-  if (!tf_) return 0;
+  if (!enabled()) return 0;
   int n = 0;
   for (int s = 0; s < a.stages(); ++s)
     for (int r = 0; r < a.rows(); ++r)
       if (spec_.selects(array, "stage", s, "row", r)) {
-        a.peAt(s, r).traceTo(tf_);
+        a.peAt(s, r).traceTo(file());
         ++n;
       }
-  if (spec_.selectsAny(array)) a.traceTo(tf_);
+  if (spec_.selectsAny(array)) a.traceTo(file());
   return n;
 }
 
 int Tracer::add(RayArrayRtl& a, const std::string& array) {
-  arrays_.push_back(array);
   spec_.validate(array, "col", a.cols(), "row", a.rows());
-  if (!tf_) return 0;
+  if (!enabled()) return 0;
   int n = 0;
   for (int y = 0; y < a.rows(); ++y)
     for (int x = 0; x < a.cols(); ++x)
       if (spec_.selects(array, "col", x, "row", y)) {
-        a.peAt(x, y).traceTo(tf_);
+        a.peAt(x, y).traceTo(file());
         ++n;
       }
-  if (spec_.selectsAny(array)) a.traceTo(tf_);
+  if (spec_.selectsAny(array)) a.traceTo(file());
   return n;
 }
 
 void Tracer::add(WarpPe& pe) {
-  if (tf_) pe.traceTo(tf_);
+  if (enabled()) pe.traceTo(file());
 }
 
 void Tracer::add(RayPe& pe) {
-  if (tf_) pe.traceTo(tf_);
+  if (enabled()) pe.traceTo(file());
 }
-
-void Tracer::checkSpec() const { spec_.checkArrays(arrays_); }
 
 }  // namespace vr::tb

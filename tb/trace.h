@@ -14,9 +14,8 @@
 #pragma once
 
 #include <string>
-#include <vector>
-
 #include <systemc>
+#include <vector>
 
 namespace vr {
 class WarpArrayRtl;
@@ -36,8 +35,7 @@ class TraceSpec {
   bool empty() const { return items_.empty(); }
   // Whether PE (a, b) of `array` is selected; axisA / axisB name its two indices as the
   // spec's line items do ("stage", "row"; "col", "row").
-  bool selects(const std::string& array, const char* axisA, int a, const char* axisB,
-               int b) const;
+  bool selects(const std::string& array, const char* axisA, int a, const char* axisB, int b) const;
   // Whether anything of `array` is selected.
   bool selectsAny(const std::string& array) const;
   // Throws InputError for an item of `array` that names a line or PE outside nA x nB.
@@ -59,32 +57,32 @@ class TraceSpec {
 class Tracer {
  public:
   // vcdPath "": no waveform (every call a no-op). Otherwise the file is vcdPath, with
-  // ".vcd" added when it does not end in it. spec "" means "all".
-  Tracer(const std::string& vcdPath, const std::string& spec);
+  // ".vcd" added when it does not end in it. spec "" means "all". `arrays` names the
+  // arrays this program has, for the spec's check. Throws InputError for a bad spec, before
+  // any file is written; the file itself is created by the first add().
+  Tracer(const std::string& vcdPath, const std::string& spec,
+         const std::vector<std::string>& arrays = {});
   ~Tracer();
   Tracer(const Tracer&) = delete;
   Tracer& operator=(const Tracer&) = delete;
 
-  bool enabled() const { return tf_ != nullptr; }
-  sc_core::sc_trace_file* file() const { return tf_; }
+  bool enabled() const { return !path_.empty(); }
+  sc_core::sc_trace_file* file();  // opens it on first use; nullptr when not enabled
   const std::string& path() const { return path_; }
   const TraceSpec& spec() const { return spec_; }
 
-  // Mark the selected PEs of an array for tracing (validating the spec against its size);
-  // returns how many. `array` is the spec's name for it.
+  // Mark the selected PEs of an array for tracing (validating the spec against its size
+  // first); returns how many. `array` is the spec's name for it.
   int add(WarpArrayRtl& a, const std::string& array = "warp");
   int add(RayArrayRtl& a, const std::string& array = "ray");
-  // A lone PE (the PE testbenches): traced whenever a file is open.
+  // A lone PE (the PE testbenches): traced whenever a file is named.
   void add(WarpPe& pe);
   void add(RayPe& pe);
-  // After every add: throws InputError for an item naming an array that was never added.
-  void checkSpec() const;
 
  private:
   sc_core::sc_trace_file* tf_ = nullptr;
-  std::string path_;
+  std::string path_, base_;
   TraceSpec spec_;
-  std::vector<std::string> arrays_;
 };
 
 }  // namespace vr::tb

@@ -9,16 +9,14 @@
 //   LIST: paper (theta 45, phi 45: the paper's Figure 7a), sweep (the default), or
 //         T:P,T:P,... in degrees.
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <deque>
 #include <memory>
 #include <random>
 #include <sstream>
-#include <vector>
-
 #include <systemc>
+#include <vector>
 
 #include "model/dsp_initialiser.h"
 #include "model/memory.h"
@@ -40,10 +38,10 @@ namespace {
 struct Column {
   bool real = false;
   int z = -1, x = -1;
-  std::vector<WarpVoxel> in;         // H rows
-  std::vector<WarpVoxel> expected;   // H rows, by warpColumnByStages with tags
-  std::vector<uint8_t> byStages;     // warpColumnByStages on the voxels
-  std::vector<uint8_t> closedForm;   // warpColumn on the voxels
+  std::vector<WarpVoxel> in;        // H rows
+  std::vector<WarpVoxel> expected;  // H rows, by warpColumnByStages with tags
+  std::vector<uint8_t> byStages;    // warpColumnByStages on the voxels
+  std::vector<uint8_t> closedForm;  // warpColumn on the voxels
 };
 
 class WarpTop : public sc_module {
@@ -52,14 +50,19 @@ class WarpTop : public sc_module {
   sc_vector<sc_signal<WarpVoxel>> in, out;
   WarpArrayRtl warp;
 
-  std::deque<Column> queue;   // to drive, one a clock (bubbles when empty)
+  std::deque<Column> queue;  // to drive, one a clock (bubbles when empty)
   uint64_t cycle = 0, realChecked = 0, bubblesChecked = 0;
   int plane = -1, column = -1;  // of the column entering now (for the waveform)
 
   SC_HAS_PROCESS(WarpTop);
   WarpTop(const sc_module_name& name, int n, int rows, const ResolvedFormats& fmt)
-      : sc_module(name), clk("clk"), in("in", size_t(rows)), out("out", size_t(rows)),
-        warp("warp", n, rows, fmt), n_(n), rows_(rows) {
+      : sc_module(name),
+        clk("clk"),
+        in("in", size_t(rows)),
+        out("out", size_t(rows)),
+        warp("warp", n, rows, fmt),
+        n_(n),
+        rows_(rows) {
     warp.clk(clk);
     for (int r = 0; r < rows; ++r) {
       warp.in[r](in[r]);
@@ -111,7 +114,8 @@ class WarpTop : public sc_module {
     if (!bad.str().empty()) {
       std::ostringstream m;
       m << "warp array cycle " << cycle << ": column x'=" << c.x << " of plane z'=" << c.z
-        << (c.real ? "" : " (a bubble)") << " leaving stage " << n_ - 1 << " differs; it entered as";
+        << (c.real ? "" : " (a bubble)") << " leaving stage " << n_ - 1
+        << " differs; it entered as";
       if (c.real)
         for (int r = 0; r < rows_; ++r)
           if (c.in[r].valid) m << " [" << r << "]" << c.in[r];
@@ -216,7 +220,8 @@ bool runFrame(const Volume& world, const tb::View& v) {
 
 }  // namespace
 
-TEST_CASE("warp array RTL: the paper's spheres, column by column against the arch model", "[spheres]") {
+TEST_CASE("warp array RTL: the paper's spheres, column by column against the arch model",
+          "[spheres]") {
   const Volume world = phantom::balls(g->n, g->n, g->n, phantom::paperSpheres(std::max(8, g->n)));
   int ran = 0;
   for (const tb::View& v : g->views) ran += runFrame(world, v);
@@ -268,9 +273,8 @@ int sc_main(int argc, char* argv[]) {
     clk = std::make_unique<sc_clock>("clk", setup.period);
     top = std::make_unique<WarpTop>("top", setup.n, setup.rows, fmt);
     top->clk(*clk);
-    tracer = std::make_unique<tb::Tracer>(vcd, spec);
+    tracer = std::make_unique<tb::Tracer>(vcd, spec, std::vector<std::string>{"warp"});
     const int traced = tracer->add(top->warp);
-    tracer->checkSpec();
     if (tracer->enabled()) {
       sc_trace(tracer->file(), top->cycle, "top.cycle", 32);
       sc_trace(tracer->file(), top->plane, "top.plane", 16);
@@ -287,10 +291,10 @@ int sc_main(int argc, char* argv[]) {
   const int failed = session.run();
   const double us = sc_time_stamp().to_seconds() * 1e6;
   std::cout << "warp_array_rtl_tb: " << setup.n << " stages x " << setup.rows << " rows ("
-            << setup.n * setup.rows << " PEs) at " << mhz << " MHz: " << setup.frames
-            << " frames (" << setup.skipped << " views skipped), " << top->realChecked
-            << " columns and " << top->bubblesChecked << " bubbles checked cycle by cycle over "
-            << top->cycle << " clocks (" << us << " us simulated); " << setup.dropped
-            << " voxels dropped, " << setup.cropped << " cropped, as the arch model counts\n";
+            << setup.n * setup.rows << " PEs) at " << mhz << " MHz: " << setup.frames << " frames ("
+            << setup.skipped << " views skipped), " << top->realChecked << " columns and "
+            << top->bubblesChecked << " bubbles checked cycle by cycle over " << top->cycle
+            << " clocks (" << us << " us simulated); " << setup.dropped << " voxels dropped, "
+            << setup.cropped << " cropped, as the arch model counts\n";
   return tb::exitStatus(failed);
 }

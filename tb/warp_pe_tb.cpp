@@ -5,16 +5,14 @@
 //
 //   warp_pe_tb [--stimuli N] [--seed S] [--mhz F] [--vcd FILE] [Catch2 options]
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <deque>
 #include <memory>
 #include <random>
 #include <sstream>
-#include <vector>
-
 #include <systemc>
+#include <vector>
 
 #include "model/warp_array.h"
 #include "model/warp_array_rtl.h"
@@ -66,11 +64,11 @@ class WarpPeBench : public sc_module {
   sc_signal<WarpCompare> cmp;
   WarpPe pe;
 
-  std::deque<WarpStim> directed;     // driven first, one a clock
-  std::vector<WarpOut> results;      // what the directed stimuli gave, in order
-  uint64_t randomLeft = 0;           // random stimuli still to drive
+  std::deque<WarpStim> directed;  // driven first, one a clock
+  std::vector<WarpOut> results;   // what the directed stimuli gave, in order
+  uint64_t randomLeft = 0;        // random stimuli still to drive
   uint64_t randomChecked = 0;
-  uint64_t cycle = 0;                // rising edges so far
+  uint64_t cycle = 0;  // rising edges so far
   // What the random stimuli exercised: the input taken (straight, below, above, none) and
   // collisions (drop 1, drop 2).
   uint64_t took[4] = {0, 0, 0, 0}, drops[3] = {0, 0, 0};
@@ -118,8 +116,8 @@ class WarpPeBench : public sc_module {
     Pending p;
     p.kind = driven_;
     p.cycle = cycle;
-    p.stim = WarpStim{below.read(),    sel_below.read(), straight.read(),
-                      sel_straight.read(), above.read(),   sel_above.read()};
+    p.stim = WarpStim{below.read(),        sel_below.read(), straight.read(),
+                      sel_straight.read(), above.read(),     sel_above.read()};
     p.expected.v = warpPeStep(p.stim.below, p.stim.selBelow, p.stim.straight, p.stim.selStraight,
                               p.stim.above, p.stim.selAbove, p.expected.drop);
     p.expected.cmp = warpCompare(p.expected.v, pe.y_pe);
@@ -135,8 +133,8 @@ class WarpPeBench : public sc_module {
       if (got != pending_.expected || pe.dropped != expectedDropped_) {
         std::ostringstream s;
         s << pe.name() << " (Y_pe " << pe.y_pe << ") cycle " << pending_.cycle << ": inputs "
-          << pending_.stim << "; expected " << pending_.expected << " (dropped "
-          << expectedDropped_ << "), got " << got << " (dropped " << pe.dropped << ")";
+          << pending_.stim << "; expected " << pending_.expected << " (dropped " << expectedDropped_
+          << "), got " << got << " (dropped " << pe.dropped << ")";
         tb::mismatch(s.str());
         return;
       }
@@ -367,7 +365,9 @@ int sc_main(int argc, char* argv[]) {
   setup.stimuli = uint64_t(std::max(0, stimuli));
   sc_clock clk("clk", setup.period);
   // Y_pe at both ends of a 5-bit row register, one inside, and one with 8-bit rows.
-  struct Config { int ype, rowBits; };
+  struct Config {
+    int ype, rowBits;
+  };
   std::vector<std::unique_ptr<WarpPeBench>> benches;
   int k = 0;
   for (Config c : {Config{13, 5}, Config{0, 5}, Config{31, 5}, Config{200, 8}}) {
@@ -397,11 +397,12 @@ int sc_main(int argc, char* argv[]) {
   for (WarpPeBench* b : setup.benches) {
     total += b->randomChecked;
     per << (per.str().empty() ? "" : "; ") << b->randomChecked << " on Y_pe " << b->pe.y_pe
-        << " (V_y " << b->pe.widths.vy << " bits; straight/below/above/none " << b->took[0]
-        << "/" << b->took[1] << "/" << b->took[2] << "/" << b->took[3] << ", drop 1/2 "
-        << b->drops[1] << "/" << b->drops[2] << ")";
+        << " (V_y " << b->pe.widths.vy << " bits; straight/below/above/none " << b->took[0] << "/"
+        << b->took[1] << "/" << b->took[2] << "/" << b->took[3] << ", drop 1/2 " << b->drops[1]
+        << "/" << b->drops[2] << ")";
   }
-  std::cout << "warp_pe_tb: " << total << " random stimuli checked (" << per.str() << "), "
-            << setup.benches[0]->cycle << " clocks at " << mhz << " MHz\n";
+  std::cout << "warp_pe_tb: random stimuli " << per.str() << "; " << setup.benches[0]->cycle
+            << " clocks at " << mhz << " MHz\n"
+            << total << " random stimuli checked\n";
   return tb::exitStatus(failed);
 }

@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/temp_dir.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -44,13 +46,8 @@ Run vrsim(const std::string& args, const fs::path& dir) {
   return r;
 }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("vrsim_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : vr::test::TempDir {
+  TempDir() : vr::test::TempDir("cli") {}
 };
 
 std::string slurpBytes(const fs::path& p) {

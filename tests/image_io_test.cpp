@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+
+#include "tests/temp_dir.h"
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,26 +21,8 @@ using vr::InputError;
 
 namespace {
 
-// A fresh folder per test case, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("vrsim_test_" + std::to_string(getpid()) + "_image_io_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-  std::set<std::string> names() const {
-    std::set<std::string> all;
-    for (const auto& entry : fs::directory_iterator(path)) all.insert(entry.path().filename());
-    return all;
-  }
+struct TempDir : vr::test::TempDir {
+  TempDir() : vr::test::TempDir("image_io") {}
 };
 
 // A non-square image with a distinct value per pixel, some outside [0, 1].

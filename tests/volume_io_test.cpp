@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+
+#include "tests/temp_dir.h"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -29,27 +31,8 @@ using vr::VoxelType;
 
 namespace {
 
-// A fresh folder per test case, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("vrsim_test_" + std::to_string(getpid()) + "_volume_io_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-  // Every file name in the folder (to catch stray outputs and temporaries).
-  std::set<std::string> names() const {
-    std::set<std::string> all;
-    for (const auto& entry : fs::directory_iterator(path)) all.insert(entry.path().filename());
-    return all;
-  }
+struct TempDir : vr::test::TempDir {
+  TempDir() : vr::test::TempDir("volume_io") {}
 };
 
 // A non-cubic volume whose voxels all differ from their neighbours.

@@ -102,7 +102,7 @@ TEST_CASE("warp_array: targets follow the exact rotation", "[warp]") {
   }
 }
 
-TEST_CASE("warp_array: no rotation keeps every voxel; 45 degrees drops 1 - cos", "[warp]") {
+TEST_CASE("warp_array: no rotation keeps every voxel, 45 degrees drops 1 - cos", "[warp]") {
   std::array<int, 3> dims{1, 64, 64};
   for (double angle : {0.0, 45.0}) {
     FrameSetup fs = warpFrame(angle, dims, 96);
