@@ -112,6 +112,9 @@ foreach(vrsim_array warp ray)
       --trace all [spheres])
   set_tests_properties(${vrsim_array}_array_rtl_vcd PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# Under -DVRSIM_SANITIZE=ON these pass with LeakSanitizer on (detect_leaks=1, as
+# scripts/run_tests.sh runs them): the models use SC_METHODs only, so SystemC never switches
+# coroutine stacks, and what it allocates stays reachable; no ASAN_OPTIONS are needed.
 set_tests_properties(warp_pe_tb ray_pe_tb warp_array_rtl_tb_n16 warp_array_rtl_tb_n32
   warp_array_rtl_tb_crop ray_array_rtl_tb_n16 ray_array_rtl_tb_n16_passes ray_array_rtl_tb_n32
   warp_array_rtl_vcd ray_array_rtl_vcd PROPERTIES LABELS systemc

@@ -75,10 +75,16 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
   std::vector<RowCounters> counters(threads);
   std::vector<uint64_t> shaded(threads, 0);
   auto work = [&](int t) {
+    // Counters stay in this thread's frame until the end: shared cache lines would make
+    // every sample of every thread contend for them.
     RowScratch scratch(size_t(fs.dims[0]) * fs.dims[2]);
+    RowCounters rc;
+    uint64_t shadedHere = 0;
     for (int row = t; row < height; row += threads)
-      renderRow(fs, warped, tables, row, &arrayImage[size_t(row) * width], scratch, counters[t],
-                shaded[t]);
+      renderRow(fs, warped, tables, row, &arrayImage[size_t(row) * width], scratch, rc,
+                shadedHere);
+    counters[t] = rc;
+    shaded[t] = shadedHere;
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);

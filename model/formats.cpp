@@ -30,14 +30,16 @@ ResolvedFormats resolveFormats(const Formats& f, int n, int width, int height) {
   if ((int64_t(1) << r.coordBits) < n)
     fail(std::to_string(r.coordBits) + "-bit coordinates cannot hold a volume of " +
          std::to_string(n) + " voxels along an axis (need " + std::to_string(bitsFor(n)) + ")");
-  if (r.rowBits < 1 || r.rowBits > 15) fail("row bits must lie in 1..15");
+  // V_y is rowBits + 2 bits signed and is held in 16 bits.
+  if (r.rowBits < 1 || r.rowBits > 13) fail("row bits must lie in 1..13 (images up to 8192 rows)");
   if ((int64_t(1) << r.rowBits) < height)
     fail(std::to_string(r.rowBits) + "-bit rows cannot hold an image " + std::to_string(height) +
          " rows high (need " + std::to_string(bitsFor(height)) + ")");
   if ((int64_t(1) << r.coordBits) < width && bitsFor(width) > 15)
     fail("image width " + std::to_string(width) + " exceeds the 15-bit pixel index");
   if (r.warpFracBits < 1 || r.warpFracBits > 24) fail("warp fraction bits must lie in 1..24");
-  if (r.rayFracBits < 2 || r.rayFracBits > 20) fail("ray fraction bits must lie in 2..20");
+  // The intersection's fractional parts travel as 16-bit signed values.
+  if (r.rayFracBits < 2 || r.rayFracBits > 16) fail("ray fraction bits must lie in 2..16");
   // A ray register holds a signed cell index (coordBits + 1 bits with the sign) and its
   // fraction; it must fit the 32-bit registers of the model.
   if (r.coordBits + 2 + r.rayFracBits > 31) fail("ray registers wider than 31 bits");

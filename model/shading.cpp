@@ -110,8 +110,8 @@ void compositeSample(const ShadingTables& t, PixelAccum& px, int density, uint32
     case Mode::Composite: {
       uint64_t alpha = opacityAt(t, density);
       if (t.gradientWeighted) {
-        uint64_t gw = uint64_t(std::lround(
-            std::ldexp(std::min(1.0f, gradMag / t.gradRef), t.opacityBits)));
+        const float scale = float(1u << t.opacityBits);
+        const uint64_t gw = uint64_t(std::min(1.0f, gradMag / t.gradRef) * scale + 0.5f);
         alpha = (alpha * gw + (uint64_t(1) << (t.opacityBits - 1))) >> t.opacityBits;
       }
       if (alpha == 0) return;

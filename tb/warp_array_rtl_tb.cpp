@@ -255,10 +255,9 @@ int sc_main(int argc, char* argv[]) {
               Opt(vcd, "file")["--vcd"]("write a waveform") |
               Opt(spec, "spec")["--trace"]("what the waveform holds (default all): all, warp, "
                                            "warp.pe_<s>_<r>, warp.row_<r>, warp.stage_<s>, ..."));
-  bool rowsGiven = false;
-  for (int i = 1; i < argc; ++i) rowsGiven |= std::string(argv[i]) == "--rows";
+  setup.rows = 0;  // ceil(3n/2) unless given
   if (int rc = session.applyCommandLine(argc, argv)) return rc;
-  if (!rowsGiven) setup.rows = (3 * setup.n + 1) / 2;
+  if (setup.rows == 0) setup.rows = (3 * setup.n + 1) / 2;
 
   std::unique_ptr<sc_clock> clk;
   std::unique_ptr<WarpTop> top;

@@ -342,7 +342,13 @@ Image render(const Volume& vol, const Camera& cam, const RenderParams& p, Stats*
   Image img(width, height, 0.0f);
   std::atomic<int> nextRow{0};
   std::vector<ThreadStats> perThread(threads);
-  parallel(threads, [&](int t) { renderRows(f, img, nextRow, perThread[t]); });
+  // Each thread counts in its own frame and stores once: counters on a shared cache line,
+  // bumped every sample, would make the threads contend (measured: 2 threads slower than 1).
+  parallel(threads, [&](int t) {
+    ThreadStats local;
+    renderRows(f, img, nextRow, local);
+    perThread[t] = local;
+  });
 
   if (stats) {
     *stats = Stats();
