@@ -402,7 +402,7 @@ int sc_main(int argc, char* argv[]) {
     const int traced = tracer->add(top->ray);
     if (tracer->enabled()) {
       sc_trace(tracer->file(), top->cycle, "top.cycle", 32);
-      sc_trace(tracer->file(), top->phase, "top.phase", 2);
+      sc_trace(tracer->file(), top->phase, "top.phase", 3);  // traced signed: 0..3 needs 3 bits
       sc_trace(tracer->file(), top->pass, "top.pass", 8);
       sc_trace(tracer->file(), top->plane, "top.plane", 16);
       sc_trace(tracer->file(), top->column, "top.column", 16);
