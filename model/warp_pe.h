@@ -4,7 +4,7 @@
 // rows below, straight across and above in the previous stage) selected by those inputs'
 // own comparator results. The registers change on the rising clock edge only, to the value
 // warpPeStep (model/warp_array.h) gives: the arch model and this one share the next-state
-// function, so they cannot drift. Widths: docs/pes.md.
+// function, so they cannot drift. Widths: docs/architecture.md, "The SystemC processing elements".
 #pragma once
 
 #include <cstdint>

@@ -113,7 +113,8 @@ struct RenderArgs {
   std::vector<int> dims;
   std::string type = "u8";
   std::vector<double> window, tf;
-  double step = 1.0, ambient = -1, diffuse = -1;
+  double step = 1.0, ambient = 0.15, diffuse = 0.85;
+  bool ambientSet = false, diffuseSet = false;
   bool gradientOpacity = false, noEarlyTermination = false, noSkipping = false;
   int rayWidth = Formats{}.rayWidth, rayFracBits = Formats{}.rayFracBits;
   int warpFracBits = Formats{}.warpFracBits, coordBits = 0, pvSlots = Formats{}.pvSlots;
@@ -137,10 +138,13 @@ int runRender(const RenderArgs& a) {
   p.step = float(a.step);
   applyTransferFunction(a.tf, p.tf);
   p.tf.gradientWeighted = a.gradientOpacity;
-  if (a.ambient >= 0) p.shading.ambient = float(a.ambient);
-  if (a.diffuse >= 0) p.shading.diffuse = float(a.diffuse);
-  if (p.shading.ambient > 1 || p.shading.diffuse > 1 || (a.ambient >= 0 && a.ambient < 1.0 / 255))
-    throw InputError("ambient must lie in [1/255, 1] and diffuse in [0, 1]");
+  // Ambient must be at least 1/255 so that a surface hit is never 0 in a PNG (contract).
+  if (a.ambientSet && !(a.ambient >= 1.0 / 255 && a.ambient <= 1))
+    throw InputError("ambient must lie in [1/255, 1], got " + std::to_string(a.ambient));
+  if (a.diffuseSet && !(a.diffuse >= 0 && a.diffuse <= 1))
+    throw InputError("diffuse must lie in [0, 1], got " + std::to_string(a.diffuse));
+  if (a.ambientSet) p.shading.ambient = float(a.ambient);
+  if (a.diffuseSet) p.shading.diffuse = float(a.diffuse);
   p.earlyTermination = !a.noEarlyTermination;
   p.emptySpaceSkipping = !a.noSkipping;
   if (a.threads < 0 || a.threads > 256) throw InputError("threads must lie in 0..256");
@@ -349,8 +353,10 @@ int runCli(int argc, char** argv) {
                      "from 0 at LO to ALPHA at HI (default 64,192,0.25)")->delimiter(',');
   render->add_flag("--gradient-opacity", ra.gradientOpacity,
                    "Composite: weight opacity by gradient magnitude");
-  render->add_option("--ambient", ra.ambient, "Ambient light (default 0.15)");
-  render->add_option("--diffuse", ra.diffuse, "Diffuse light (default 0.85)");
+  CLI::Option* ambientOpt =
+      render->add_option("--ambient", ra.ambient, "Ambient light")->capture_default_str();
+  CLI::Option* diffuseOpt =
+      render->add_option("--diffuse", ra.diffuse, "Diffuse light")->capture_default_str();
   render->add_option("--step", ra.step, "Golden: sample spacing along rays, voxels")->capture_default_str();
   render->add_flag("--no-early-termination", ra.noEarlyTermination,
                    "Golden: do not stop opaque rays early");
@@ -414,7 +420,11 @@ int runCli(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    if (*render) return runRender(ra);
+    if (*render) {
+      ra.ambientSet = ambientOpt->count() > 0;
+      ra.diffuseSet = diffuseOpt->count() > 0;
+      return runRender(ra);
+    }
     if (*camera) {
       if (camTable) {
         json t = json::array();
