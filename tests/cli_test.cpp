@@ -105,9 +105,10 @@ TEST_CASE("cli: bad input gives one line on stderr, exit 2, no output file", "[c
       "GOOD --diffuse -1",
       "GOOD --step 0",
       "GOOD --threads -1",
-      "GOOD --engine arch --ray-frac-bits 40",
-      "GOOD --engine arch --coord-bits 3",
-      "GOOD --engine arch --pv-slots 0",
+      "ARCH --ray-frac-bits 40",
+      "ARCH --coord-bits 3",
+      "ARCH --pv-slots 0",
+      "ARCH --ray-width -1",
       "render --engine golden --volume DIR/v.nrrd --out DIR/img.bmp",
       "render --engine golden --volume DIR/v.nrrd --out /nonexistent/dir/img.png",
       "GOOD --stats /nonexistent/dir/s.json",
@@ -123,6 +124,7 @@ TEST_CASE("cli: bad input gives one line on stderr, exit 2, no output file", "[c
       for (size_t pos; (pos = c.find(from)) != std::string::npos;) c.replace(pos, from.size(), to);
     };
     replace("GOOD", good);
+    replace("ARCH", "render --engine arch --volume " + d + "/v.nrrd --out " + out);
     replace("OUT", out);
     replace("DIR", d);
     INFO(c);
