@@ -17,8 +17,7 @@ namespace {
 
 // One row of the ray array: the samples the PEs find, shaded and composited into the row.
 void renderRow(const FrameSetup& fs, const WarpedVolume& warped, const ShadingTables& tables,
-               int row, uint8_t* outRow, RowScratch& scratch, RowCounters& rc,
-               uint64_t& shaded) {
+               int row, uint8_t* outRow, RowScratch& scratch, RowCounters& rc, uint64_t& shaded) {
   PixelAccum px;
   auto visit = [&](int, int x, int z, int fx, int fz, bool kept) {
     if (!kept) return true;
@@ -81,8 +80,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
     RowCounters rc;
     uint64_t shadedHere = 0;
     for (int row = t; row < height; row += threads)
-      renderRow(fs, warped, tables, row, &arrayImage[size_t(row) * width], scratch, rc,
-                shadedHere);
+      renderRow(fs, warped, tables, row, &arrayImage[size_t(row) * width], scratch, rc, shadedHere);
     counters[t] = rc;
     shaded[t] = shadedHere;
   };

@@ -48,7 +48,8 @@ void initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& di
     fs.warpStart[y] = toFixed(t0 + 0.5, FW);
     double t1 = t0 - (dims[2] - 1) * sx;
     double e = y + fs.entryOffset;
-    maxDisplacement = std::max(maxDisplacement, int(std::ceil(std::max(std::abs(t0 - e), std::abs(t1 - e)))) + 1);
+    maxDisplacement =
+        std::max(maxDisplacement, int(std::ceil(std::max(std::abs(t0 - e), std::abs(t1 - e)))) + 1);
   }
   fs.warpInc = toFixed(-sx, FW);
   if (maxDisplacement > fs.warpStages)

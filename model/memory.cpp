@@ -25,7 +25,8 @@ void storeSwapped(const Volume& world, const CoordinateSwap& swap, LimitedVolume
   for (int k = 0; k < world.nz; ++k)
     for (int j = 0; j < world.ny; ++j) {
       int64_t addr = base + j * strideWorld[1] + k * strideWorld[2];
-      for (int i = 0; i < world.nx; ++i, addr += strideWorld[0]) out.voxels[addr] = world.voxels[src++];
+      for (int i = 0; i < world.nx; ++i, addr += strideWorld[0])
+        out.voxels[addr] = world.voxels[src++];
     }
 }
 

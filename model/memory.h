@@ -16,9 +16,7 @@ namespace vr {
 struct LimitedVolume {
   std::array<int, 3> dims{0, 0, 0};  // (Lx, Ly, Lz)
   std::vector<uint8_t> voxels;
-  uint8_t at(int x, int y, int z) const {
-    return voxels[(size_t(z) * dims[1] + y) * dims[0] + x];
-  }
+  uint8_t at(int x, int y, int z) const { return voxels[(size_t(z) * dims[1] + y) * dims[0] + x]; }
 };
 
 // Store a world volume through the swap's address remap into out (its storage reused).

@@ -17,9 +17,9 @@
 namespace vr {
 
 struct RayPeCounters {
-  uint64_t samples = 0;         // intersections found
-  uint64_t samplesLost = 0;     // found with every slot of the voxel already taken
-  uint64_t beyondTwo = 0;       // a third sample due in one voxel (the bound says never)
+  uint64_t samples = 0;      // intersections found
+  uint64_t samplesLost = 0;  // found with every slot of the voxel already taken
+  uint64_t beyondTwo = 0;    // a third sample due in one voxel (the bound says never)
 };
 
 // The constants a ray PE is loaded with.
@@ -119,8 +119,7 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
           ++scratch.count[cell];
         else
           ++rc.samplesLost;
-        if (wanted)
-          wanted = visit(j, x, z, fractionOf(ray.rx, F), fractionOf(ray.rz, F), kept);
+        if (wanted) wanted = visit(j, x, z, fractionOf(ray.rx, F), fractionOf(ray.rz, F), kept);
         ray.rx += fs.rayDx;
         ray.rz += fs.rayDz;
         ray.active = rayInside(ray, lx, lz, F);
@@ -142,15 +141,16 @@ void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters,
                               fs.rays.begin() + size_t(row) * width + last + 1);
     std::vector<RayPeConfig> cfg(rays.size());
     for (int j = first; j <= last; ++j)
-      cfg[j - first] = RayPeConfig{fs.rayDx, fs.rayDz, uint16_t(j), lx, lz, fs.fmt.rayFracBits,
-                                   fs.fmt.pvSlots};
+      cfg[j - first] =
+          RayPeConfig{fs.rayDx, fs.rayDz, uint16_t(j), lx, lz, fs.fmt.rayFracBits, fs.fmt.pvSlots};
     for (int z = 0; z < lz; ++z)
       for (int k = 0; k < lx; ++k) {
         RayStreamSlot slot;
         slot.valid = true;
         slot.vx = uint16_t(fs.columnsDescending ? lx - 1 - k : k);
         slot.vz = uint16_t(z);
-        for (int j = last; j >= first; --j) rayPeStep(rays[j - first], cfg[j - first], slot, counters);
+        for (int j = last; j >= first; --j)
+          rayPeStep(rays[j - first], cfg[j - first], slot, counters);
         emit(slot);
       }
   }

@@ -13,7 +13,8 @@
 // ld_in comes from the next PE's register outputs `r` (from the DSP at the row's entry), so
 // the DSP shifts a row's words in one PE a clock, the one for PE 0 first. The model keeps
 // the load word on its own ports (ld_in, r) for clarity; in the paper's hardware it shares
-// the wires of the intersection data path. Widths: docs/architecture.md, "The SystemC processing elements".
+// the wires of the intersection data path. Widths: docs/architecture.md, "The SystemC processing
+// elements".
 #pragma once
 
 #include <cstdint>

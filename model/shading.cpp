@@ -66,10 +66,10 @@ void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTable
   auto rowDiff = [&](int iz, int ix) { return int64_t(v[iz][2][ix] - v[iz][0][ix]); };
   const int64_t rowInterp = (rowDiff(1, 1) * (one - wx) + rowDiff(1, sx) * wx) * (one - wz) +
                             (rowDiff(sz, 1) * (one - wx) + rowDiff(sz, sx) * wx) * wz;
-  const int64_t colInterp = int64_t(v[1][1][2] - v[1][1][0]) * (one - wz) +
-                            int64_t(v[sz][1][2] - v[sz][1][0]) * wz;
-  const int64_t planeInterp = int64_t(v[2][1][1] - v[0][1][1]) * (one - wx) +
-                              int64_t(v[2][1][sx] - v[0][1][sx]) * wx;
+  const int64_t colInterp =
+      int64_t(v[1][1][2] - v[1][1][0]) * (one - wz) + int64_t(v[sz][1][2] - v[sz][1][0]) * wz;
+  const int64_t planeInterp =
+      int64_t(v[2][1][1] - v[0][1][1]) * (one - wx) + int64_t(v[2][1][sx] - v[0][1][sx]) * wx;
   // To 16 times the difference, rounded (4 of the 2F or F fraction bits are kept).
   const int64_t dRow = (rowInterp * 16 + (int64_t(1) << (2 * F - 1))) >> (2 * F);
   const int64_t dCol = (colInterp * 16 + (int64_t(1) << (F - 1))) >> F;
@@ -116,7 +116,8 @@ void compositeSample(const ShadingTables& t, PixelAccum& px, int density, uint32
       }
       if (alpha == 0) return;
       const uint64_t one = uint64_t(1) << t.accumBits;
-      const uint64_t w = ((one - px.a) * alpha + (uint64_t(1) << (t.opacityBits - 1))) >> t.opacityBits;
+      const uint64_t w =
+          ((one - px.a) * alpha + (uint64_t(1) << (t.opacityBits - 1))) >> t.opacityBits;
       px.c += uint32_t((w * shade + (uint64_t(1) << (t.shadeBits - 1))) >> t.shadeBits);
       px.a += uint32_t(w);
       if (px.a >= t.opaqueLimit) px.done = true;
@@ -129,11 +130,13 @@ uint8_t pixelValue(const ShadingTables& t, const PixelAccum& px) {
   switch (t.mode) {
     case Mode::Surface:
       if (!px.done) return 0;
-      return uint8_t(std::min<uint64_t>(255, (uint64_t(px.c) * 255 + (1u << (t.shadeBits - 1))) >> t.shadeBits));
+      return uint8_t(std::min<uint64_t>(
+          255, (uint64_t(px.c) * 255 + (1u << (t.shadeBits - 1))) >> t.shadeBits));
     case Mode::Mip:
       return px.maxDensity;
     case Mode::Composite:
-      return uint8_t(std::min<uint64_t>(255, (uint64_t(px.c) * 255 + (1u << (t.accumBits - 1))) >> t.accumBits));
+      return uint8_t(std::min<uint64_t>(
+          255, (uint64_t(px.c) * 255 + (1u << (t.accumBits - 1))) >> t.accumBits));
   }
   return 0;
 }

@@ -64,9 +64,7 @@ struct RayStreamSlot {
 struct RayRegs {
   int32_t rx = 0, rz = 0;
   bool active = false;
-  bool operator==(const RayRegs& o) const {
-    return active == o.active && rx == o.rx && rz == o.rz;
-  }
+  bool operator==(const RayRegs& o) const { return active == o.active && rx == o.rx && rz == o.rz; }
   bool operator!=(const RayRegs& o) const { return !(*this == o); }
 };
 

@@ -4,8 +4,8 @@
 // Two forms. sc_trace(tf, value, name) is the SystemC customisation point (found by
 // argument-dependent lookup, so sc_signal<WarpVoxel> and friends trace too); it uses the
 // fields' native widths. The trace*(tf, value, prefix, widths) functions trace the same
-// fields at their hardware widths (docs/architecture.md, "The SystemC processing elements"), which is what the PE models use: a field
-// whose value does not fit its width shows as x in the dump.
+// fields at their hardware widths (docs/architecture.md, "The SystemC processing elements"), which
+// is what the PE models use: a field whose value does not fit its width shows as x in the dump.
 //
 // A traced field is read at every time step through the reference given here, so `value`
 // must outlive the trace file (a signal's current value, a module member).

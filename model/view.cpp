@@ -21,12 +21,12 @@ struct RangeEntry {
   CoordinateSwap swap;
 };
 const RangeEntry kRanges[6] = {
-    {"+x", {{1, 2, 0}, {false, true, true}}},    // x'=+Y y'=-Z z'=-X
-    {"-x", {{1, 2, 0}, {true, true, false}}},    // x'=-Y y'=-Z z'=+X
-    {"+y", {{0, 2, 1}, {true, true, true}}},     // x'=-X y'=-Z z'=-Y
-    {"-y", {{0, 2, 1}, {false, true, false}}},   // x'=+X y'=-Z z'=+Y
-    {"+z", {{0, 1, 2}, {false, true, true}}},    // x'=+X y'=-Y z'=-Z
-    {"-z", {{0, 1, 2}, {true, true, false}}},    // x'=-X y'=-Y z'=+Z
+    {"+x", {{1, 2, 0}, {false, true, true}}},   // x'=+Y y'=-Z z'=-X
+    {"-x", {{1, 2, 0}, {true, true, false}}},   // x'=-Y y'=-Z z'=+X
+    {"+y", {{0, 2, 1}, {true, true, true}}},    // x'=-X y'=-Z z'=-Y
+    {"-y", {{0, 2, 1}, {false, true, false}}},  // x'=+X y'=-Z z'=+Y
+    {"+z", {{0, 1, 2}, {false, true, true}}},   // x'=+X y'=-Y z'=-Z
+    {"-z", {{0, 1, 2}, {true, true, false}}},   // x'=-X y'=-Y z'=+Z
 };
 
 constexpr double kPi = 3.14159265358979323846;
@@ -54,7 +54,9 @@ glm::dmat3 CoordinateSwap::limitedFromWorldDir() const {
   return m;
 }
 
-int CoordinateSwap::determinant() const { return int(std::lround(glm::determinant(limitedFromWorldDir()))); }
+int CoordinateSwap::determinant() const {
+  return int(std::lround(glm::determinant(limitedFromWorldDir())));
+}
 
 std::string CoordinateSwap::describe() const {
   static const char* kLimited[3] = {"x'", "y'", "z'"};

@@ -5,9 +5,8 @@
 #pragma once
 
 #include <array>
-#include <string>
-
 #include <glm/glm.hpp>
+#include <string>
 
 namespace vr {
 

@@ -121,8 +121,7 @@ void warpVolume(const FrameSetup& fs, const LimitedVolume& vol, WarpedVolume& w,
   work(0);
   for (auto& th : pool) th.join();
   // The planes before the first and after the last.
-  for (int z : {-1, lz})
-    std::memset(&w.voxels[w.index(-1, -1, z)], 0, w.planeStride());
+  for (int z : {-1, lz}) std::memset(&w.voxels[w.index(-1, -1, z)], 0, w.planeStride());
   for (const WarpCounters& c : perThread) {
     counters.voxelsIn += c.voxelsIn;
     counters.voxelsDropped += c.voxelsDropped;

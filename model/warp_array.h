@@ -42,9 +42,9 @@ inline WarpVoxel warpPeStep(const WarpVoxel& below, const WarpCompare& belowCmp,
 }
 
 struct WarpCounters {
-  uint64_t voxelsIn = 0;        // voxels entering the warp array
-  uint64_t voxelsDropped = 0;   // lost to a collision: two voxels wanted one PE
-  uint64_t voxelsCropped = 0;   // whose entry or target row lies outside the array
+  uint64_t voxelsIn = 0;       // voxels entering the warp array
+  uint64_t voxelsDropped = 0;  // lost to a collision: two voxels wanted one PE
+  uint64_t voxelsCropped = 0;  // whose entry or target row lies outside the array
 };
 
 // The closed form for a whole plane: which source row y' each of the H output rows receives

@@ -19,10 +19,10 @@ Volume makePhantom(const std::string& kind, const std::array<int, 3>& d, const P
     return phantom::balls(d[0], d[1], d[2], {{c[0], c[1], c[2], r, value}}, o.edge);
   }
   if (kind == "box") {
-    std::array<double, 3> lo = o.lo.value_or(
-        std::array<double, 3>{d[0] / 4.0, d[1] / 4.0, d[2] / 4.0});
-    std::array<double, 3> hi = o.hi.value_or(
-        std::array<double, 3>{3 * d[0] / 4.0, 3 * d[1] / 4.0, 3 * d[2] / 4.0});
+    std::array<double, 3> lo =
+        o.lo.value_or(std::array<double, 3>{d[0] / 4.0, d[1] / 4.0, d[2] / 4.0});
+    std::array<double, 3> hi =
+        o.hi.value_or(std::array<double, 3>{3 * d[0] / 4.0, 3 * d[1] / 4.0, 3 * d[2] / 4.0});
     return phantom::box(d[0], d[1], d[2], lo, hi, value, o.edge);
   }
   if (kind == "shepp-logan") return phantom::sheppLogan(d[0], d[1], d[2]);

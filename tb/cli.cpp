@@ -2,6 +2,7 @@
 // outputs are written whole or not at all.
 #include "tb/cli.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,12 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "model/view.h"
 #include "stimuli/atomic_file.h"
@@ -58,8 +57,8 @@ void checkOutputPath(const std::string& path, const char* what) {
   fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(std::string("cannot write ") + what + " " + path + ": folder " +
-                     dir.string() + " does not exist");
+    throw InputError(std::string("cannot write ") + what + " " + path + ": folder " + dir.string() +
+                     " does not exist");
   if (fs::is_directory(p, ec)) throw InputError(std::string(what) + " " + path + " is a folder");
 }
 
@@ -301,9 +300,9 @@ int runCompare(const CompareArgs& a) {
     ViewError e = compareView(vol, t, ph, p, test, ref);
     uint64_t d = e.testStats.value("voxels_dropped", uint64_t(0));
     uint64_t l = e.testStats.value("samples_lost", uint64_t(0));
-    csv << t << "," << ph << "," << e.range << "," << e.rmse << "," << e.maxError << ","
-        << e.psnr << "," << e.meanRef << "," << e.differing << "," << e.hitsTest << ","
-        << e.hitsRef << "," << d << "," << l << "\n";
+    csv << t << "," << ph << "," << e.range << "," << e.rmse << "," << e.maxError << "," << e.psnr
+        << "," << e.meanRef << "," << e.differing << "," << e.hitsTest << "," << e.hitsRef << ","
+        << d << "," << l << "\n";
     worstRmse = std::max(worstRmse, e.rmse);
     worstMax = std::max(worstMax, e.maxError);
     minPsnr = std::min(minPsnr, e.psnr);
@@ -312,11 +311,11 @@ int runCompare(const CompareArgs& a) {
     lost += l;
   }
   writeTextFile(a.out, csv.str());
-  std::printf("%s vs %s, %s, %zu views: RMSE mean %.3f max %.3f, max error %.0f, "
-              "PSNR min %.2f dB, voxels dropped %llu, samples lost %llu\n",
-              a.engine.c_str(), a.reference.c_str(), a.mode.c_str(), views.size(),
-              sumRmse / views.size(), worstRmse, worstMax, minPsnr,
-              (unsigned long long)dropped, (unsigned long long)lost);
+  std::printf(
+      "%s vs %s, %s, %zu views: RMSE mean %.3f max %.3f, max error %.0f, "
+      "PSNR min %.2f dB, voxels dropped %llu, samples lost %llu\n",
+      a.engine.c_str(), a.reference.c_str(), a.mode.c_str(), views.size(), sumRmse / views.size(),
+      worstRmse, worstMax, minPsnr, (unsigned long long)dropped, (unsigned long long)lost);
   return 0;
 }
 
@@ -333,42 +332,61 @@ int runCli(int argc, char** argv) {
 
   RenderArgs ra;
   CLI::App* render = app.add_subcommand("render", "Render one view of a volume to an image");
-  render->add_option("--volume", ra.volume,
-                     "Volume file (.raw .nrrd .nhdr .nii .nii.gz .den) or phantom:KIND[:N]")
+  render
+      ->add_option("--volume", ra.volume,
+                   "Volume file (.raw .nrrd .nhdr .nii .nii.gz .den) or phantom:KIND[:N]")
       ->required();
-  render->add_option("--theta", ra.theta, "View azimuth T in degrees: e = (sinP cosT, sinP sinT, cosP)");
+  render->add_option("--theta", ra.theta,
+                     "View azimuth T in degrees: e = (sinP cosT, sinP sinT, cosP)");
   render->add_option("--phi", ra.phi, "View polar angle P in degrees, 0..180");
-  render->add_option("--out", ra.out, "Output image: .png (8-bit), .exr or .tif (float)")->required();
+  render->add_option("--out", ra.out, "Output image: .png (8-bit), .exr or .tif (float)")
+      ->required();
   render->add_option("--engine", ra.engine, "golden | arch | cycle | rtl")->capture_default_str();
   render->add_option("--mode", ra.mode, "surface | composite | mip")->capture_default_str();
-  render->add_option("--threshold", ra.threshold, "Surface threshold, 0..255")->capture_default_str();
+  render->add_option("--threshold", ra.threshold, "Surface threshold, 0..255")
+      ->capture_default_str();
   render->add_option("--image-size", ra.imageSize, "Image side in pixels (default ceil(3n/2))");
   render->add_option("--stats", ra.stats, "Write run statistics as JSON to this file");
   render->add_option("--vcd", ra.vcd, "Dump a VCD waveform (cycle and rtl engines)");
   render->add_option("--repeat", ra.repeat, "Render the frame K times (adds render_wall_s)");
   render->add_option("--dims", ra.dims, "Dimensions NX,NY,NZ of a .raw volume")->delimiter(',');
-  render->add_option("--type", ra.type, "Voxel type of a .raw volume: u8 | u16")->capture_default_str();
+  render->add_option("--type", ra.type, "Voxel type of a .raw volume: u8 | u16")
+      ->capture_default_str();
   render->add_option("--window", ra.window, "Map 16-bit data LO..HI to 0..255")->delimiter(',');
-  render->add_option("--tf", ra.tf, "Composite transfer function LO,HI,ALPHA: opacity ramps "
-                     "from 0 at LO to ALPHA at HI (default 64,192,0.25)")->delimiter(',');
+  render
+      ->add_option("--tf", ra.tf,
+                   "Composite transfer function LO,HI,ALPHA: opacity ramps "
+                   "from 0 at LO to ALPHA at HI (default 64,192,0.25)")
+      ->delimiter(',');
   render->add_flag("--gradient-opacity", ra.gradientOpacity,
                    "Composite: weight opacity by gradient magnitude");
   CLI::Option* ambientOpt =
       render->add_option("--ambient", ra.ambient, "Ambient light")->capture_default_str();
   CLI::Option* diffuseOpt =
       render->add_option("--diffuse", ra.diffuse, "Diffuse light")->capture_default_str();
-  render->add_option("--step", ra.step, "Golden: sample spacing along rays, voxels")->capture_default_str();
+  render->add_option("--step", ra.step, "Golden: sample spacing along rays, voxels")
+      ->capture_default_str();
   render->add_flag("--no-early-termination", ra.noEarlyTermination,
                    "Golden: do not stop opaque rays early");
   render->add_flag("--no-skipping", ra.noSkipping, "Golden: no empty-space skipping");
   render->add_option("--threads", ra.threads, "Threads (0: one per core)");
-  render->add_option("--ray-width", ra.rayWidth, "Hardware: physical ray-array columns "
-                     "(0: the image width)")->capture_default_str();
-  render->add_option("--ray-frac-bits", ra.rayFracBits, "Hardware: fraction bits of the ray "
-                     "registers")->capture_default_str();
-  render->add_option("--warp-frac-bits", ra.warpFracBits, "Hardware: fraction bits of the "
-                     "warp rows' V_y accumulators")->capture_default_str();
-  render->add_option("--coord-bits", ra.coordBits, "Hardware: voxel coordinate bits (0: the "
+  render
+      ->add_option("--ray-width", ra.rayWidth,
+                   "Hardware: physical ray-array columns "
+                   "(0: the image width)")
+      ->capture_default_str();
+  render
+      ->add_option("--ray-frac-bits", ra.rayFracBits,
+                   "Hardware: fraction bits of the ray "
+                   "registers")
+      ->capture_default_str();
+  render
+      ->add_option("--warp-frac-bits", ra.warpFracBits,
+                   "Hardware: fraction bits of the "
+                   "warp rows' V_y accumulators")
+      ->capture_default_str();
+  render->add_option("--coord-bits", ra.coordBits,
+                     "Hardware: voxel coordinate bits (0: the "
                      "narrowest that holds the volume)");
   render->add_option("--pv-slots", ra.pvSlots, "Hardware: intersection slots per voxel")
       ->capture_default_str();
@@ -383,10 +401,12 @@ int runCli(int argc, char** argv) {
 
   PhantomArgs pa;
   CLI::App* phantom = app.add_subcommand("phantom", "Write a generated test volume");
-  phantom->add_option("--kind", pa.kind, "spheres | sphere | box | shepp-logan")->capture_default_str();
+  phantom->add_option("--kind", pa.kind, "spheres | sphere | box | shepp-logan")
+      ->capture_default_str();
   phantom->add_option("--size", pa.size, "Cube side n")->capture_default_str();
   phantom->add_option("--dims", pa.dims, "Dimensions NX,NY,NZ (instead of --size)")->delimiter(',');
-  phantom->add_option("--out", pa.out, "Output volume (.nrrd .nhdr .nii .nii.gz .den .raw)")->required();
+  phantom->add_option("--out", pa.out, "Output volume (.nrrd .nhdr .nii .nii.gz .den .raw)")
+      ->required();
   phantom->add_option("--center", pa.center, "sphere: centre X,Y,Z (default the volume centre)")
       ->delimiter(',');
   phantom->add_option("--radius", pa.radius, "sphere: radius in voxels (default n/3)");
@@ -402,8 +422,11 @@ int runCli(int argc, char** argv) {
   compare->add_option("--volume", ca.volume, "Volume file or phantom:KIND[:N]")->required();
   compare->add_option("--engine", ca.engine, "Engine under test")->capture_default_str();
   compare->add_option("--reference", ca.reference, "Reference engine")->capture_default_str();
-  compare->add_option("--views", ca.views, "Fibonacci views, plus every range centre and "
-                      "boundary")->capture_default_str();
+  compare
+      ->add_option("--views", ca.views,
+                   "Fibonacci views, plus every range centre and "
+                   "boundary")
+      ->capture_default_str();
   compare->add_option("--mode", ca.mode, "surface | composite | mip")->capture_default_str();
   compare->add_option("--threshold", ca.threshold, "Surface threshold")->capture_default_str();
   compare->add_option("--tf", ca.tf, "Composite transfer function LO,HI,ALPHA")->delimiter(',');
@@ -429,7 +452,8 @@ int runCli(int argc, char** argv) {
       if (camTable) {
         json t = json::array();
         for (int r = 0; r < 6; ++r) {
-          static const double kCentres[6][2] = {{0, 90}, {180, 90}, {90, 90}, {270, 90}, {0, 0}, {0, 180}};
+          static const double kCentres[6][2] = {{0, 90},   {180, 90}, {90, 90},
+                                                {270, 90}, {0, 0},    {0, 180}};
           json row = cameraJson(decomposeView(kCentres[r][0], kCentres[r][1]));
           t.push_back(row);
         }

@@ -12,9 +12,20 @@ std::vector<std::pair<double, double>> coverageViews(int count) {
   std::vector<std::pair<double, double>> views;
   // The centres of the six ranges and their boundaries (ties between axes, corners).
   const double corner = std::atan(std::sqrt(2.0)) * 180.0 / M_PI;
-  for (auto v : std::vector<std::pair<double, double>>{
-           {0, 90}, {180, 90}, {90, 90}, {270, 90}, {0, 0}, {0, 180}, {45, 90}, {135, 90},
-           {225, 90}, {315, 90}, {0, 45}, {90, 135}, {45, corner}, {225, 180 - corner}})
+  for (auto v : std::vector<std::pair<double, double>>{{0, 90},
+                                                       {180, 90},
+                                                       {90, 90},
+                                                       {270, 90},
+                                                       {0, 0},
+                                                       {0, 180},
+                                                       {45, 90},
+                                                       {135, 90},
+                                                       {225, 90},
+                                                       {315, 90},
+                                                       {0, 45},
+                                                       {90, 135},
+                                                       {45, corner},
+                                                       {225, 180 - corner}})
     views.push_back(v);
   // A spherical Fibonacci set: even cover of all directions.
   const double golden = M_PI * (3.0 - std::sqrt(5.0));

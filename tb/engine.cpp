@@ -1,8 +1,8 @@
 // Engine dispatch.
 #include "tb/engine.h"
 
-#include "stimuli/errors.h"
 #include "model/arch.h"
+#include "stimuli/errors.h"
 #include "tb/golden/golden.h"
 
 namespace vr {
@@ -17,10 +17,14 @@ Engine parseEngine(const std::string& name) {
 
 const char* engineName(Engine e) {
   switch (e) {
-    case Engine::Golden: return "golden";
-    case Engine::Arch: return "arch";
-    case Engine::Cycle: return "cycle";
-    case Engine::Rtl: return "rtl";
+    case Engine::Golden:
+      return "golden";
+    case Engine::Arch:
+      return "arch";
+    case Engine::Cycle:
+      return "cycle";
+    case Engine::Rtl:
+      return "rtl";
   }
   return "?";
 }
@@ -31,9 +35,8 @@ void checkEngineBuilt(Engine e, bool wantVcd) {
   if (wantVcd) throw NotBuiltError("--vcd: waveforms come with the SystemC engines, not built yet");
 }
 
-Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view,
-                  const RenderParams& p, const Formats& formats, nlohmann::ordered_json& stats,
-                  const std::string&) {
+Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, const RenderParams& p,
+                  const Formats& formats, nlohmann::ordered_json& stats, const std::string&) {
   checkEngineBuilt(e, false);
   if (e == Engine::Arch) {
     arch::Stats as;
@@ -51,8 +54,10 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view,
     stats["ray_width"] = as.rayWidth;
     stats["warp_stages"] = as.warpStages;
     stats["warp_rows"] = as.rows;
-    stats["formats"] = {{"coord_bits", as.coordBits}, {"row_bits", as.rowBits},
-                        {"ray_frac_bits", as.rayFracBits}, {"warp_frac_bits", as.warpFracBits}};
+    stats["formats"] = {{"coord_bits", as.coordBits},
+                        {"row_bits", as.rowBits},
+                        {"ray_frac_bits", as.rayFracBits},
+                        {"warp_frac_bits", as.warpFracBits}};
     return img;
   }
   golden::Camera cam{view.e, view.u, view.v};

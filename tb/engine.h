@@ -2,9 +2,8 @@
 // model), cycle (SystemC, array level), rtl (SystemC, one module per PE).
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "model/formats.h"
 #include "model/view.h"
@@ -22,8 +21,8 @@ const char* engineName(Engine e);
 // work, so that nothing is written.
 void checkEngineBuilt(Engine e, bool wantVcd);
 // Render one frame; engine counters go into stats.
-Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view,
-                  const RenderParams& p, const Formats& formats, nlohmann::ordered_json& stats,
+Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, const RenderParams& p,
+                  const Formats& formats, nlohmann::ordered_json& stats,
                   const std::string& vcdPath = "");
 
 }  // namespace vr

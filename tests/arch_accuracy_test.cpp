@@ -1,7 +1,6 @@
 // arch against golden over views that cover every range of the view decomposition, within
 // the bounds measured by scripts/accuracy.sh (docs/architecture.md, "Accuracy").
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "stimuli/phantom_kind.h"
@@ -33,7 +32,8 @@ void checkVolume(const Volume& vol, int threshold, TransferFunction tf, int stri
     p.tf = tf;
     double sum = 0, worst = 0;
     for (size_t i = 0; i < views.size(); ++i) {
-      ViewError e = compareView(vol, views[i].first, views[i].second, p, Engine::Arch, Engine::Golden);
+      ViewError e =
+          compareView(vol, views[i].first, views[i].second, p, Engine::Arch, Engine::Golden);
       INFO(modeName(b.mode) << " view theta " << e.theta << " phi " << e.phi << " rmse " << e.rmse
                             << " max " << e.maxError);
       REQUIRE(e.rmse <= b.rmseMax);

@@ -1,11 +1,11 @@
 // The arch engine: each stage's unit checks, closed-form answers, and its accuracy against
 // the golden caster within the bounds measured for docs/architecture.md.
-#include <catch2/catch.hpp>
+#include "model/arch.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
-#include "model/arch.h"
 #include "model/dsp_initialiser.h"
 #include "model/memory.h"
 #include "stimuli/errors.h"

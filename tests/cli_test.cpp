@@ -1,18 +1,16 @@
 // The command line as the contract drives it: exit status, one line on stderr, no partial
 // output, the same bytes for the same inputs.
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/temp_dir.h"
 
@@ -145,9 +143,9 @@ TEST_CASE("cli: engines not built yet say so and exit 2", "[cli]") {
   TempDir t;
   const std::string d = t.path.string();
   for (const char* e : {"cycle", "rtl"}) {
-    Run r = vrsim(std::string("render --volume phantom:sphere:12 --engine ") + e + " --out " + d +
-                      "/x.png",
-                  t.path);
+    Run r = vrsim(
+        std::string("render --volume phantom:sphere:12 --engine ") + e + " --out " + d + "/x.png",
+        t.path);
     CHECK(r.status == 2);
     CHECK(r.err.find("not built yet") != std::string::npos);
     CHECK_FALSE(fs::exists(d + "/x.png"));
@@ -186,7 +184,8 @@ TEST_CASE("cli: camera prints the decomposition's axes", "[cli]") {
   const double expected[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const char* keys[3] = {"e", "u", "v"};
   for (int k = 0; k < 3; ++k)
-    for (int a = 0; a < 3; ++a) CHECK(std::abs(j[keys[k]][a].get<double>() - expected[k][a]) < 1e-12);
+    for (int a = 0; a < 3; ++a)
+      CHECK(std::abs(j[keys[k]][a].get<double>() - expected[k][a]) < 1e-12);
   Run table = vrsim("camera --table", t.path);
   REQUIRE(table.status == 0);
   CHECK(table.out.find("\"-z\"") != std::string::npos);

@@ -5,8 +5,6 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
-
-#include "tests/temp_dir.h"
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +12,7 @@
 #include <string>
 
 #include "stimuli/errors.h"
+#include "tests/temp_dir.h"
 
 namespace fs = std::filesystem;
 using vr::Image;

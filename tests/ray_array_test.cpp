@@ -1,12 +1,12 @@
 // The ray array: the functional row walk against the PEs stepped one voxel at a time, the
 // two-sample bound, and the PE's branches.
-#include <catch2/catch.hpp>
+#include "model/ray_array.h"
 
+#include <catch2/catch.hpp>
 #include <map>
 #include <tuple>
 
 #include "model/memory.h"
-#include "model/ray_array.h"
 
 using namespace vr;
 
@@ -82,16 +82,18 @@ TEST_CASE("ray_array: row walk equals the PEs stepped voxel by voxel", "[ray]") 
         for (int row = 0; row < fs.height; ++row) {
           std::map<int, std::vector<Event>> walked, streamed;
           RowCounters rc;
-          walkRow(fs, row, scratch, rc,
-                  [&](int j, int x, int z, int fx, int fz, bool kept) {
-                    if (kept) walked[j].emplace_back(x, z, fx, fz);
-                    return true;
-                  },
-                  [](int) {});
+          walkRow(
+              fs, row, scratch, rc,
+              [&](int j, int x, int z, int fx, int fz, bool kept) {
+                if (kept) walked[j].emplace_back(x, z, fx, fz);
+                return true;
+              },
+              [](int) {});
           RayPeCounters pc;
           streamRowThroughPes(fs, row, pc, [&](const RayStreamSlot& s) {
             for (int k = 0; k < kMaxPvSlots; ++k)
-              if (s.pv[k].valid) streamed[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
+              if (s.pv[k].valid)
+                streamed[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
           });
           INFO("theta " << theta << " phi " << phi << " row " << row << " slots " << f.pvSlots);
           REQUIRE(walked == streamed);
@@ -118,8 +120,8 @@ TEST_CASE("ray_array: at most two samples per voxel per ray, over every range", 
       RowScratch scratch(size_t(fs.dims[0]) * fs.dims[2]);
       for (int row = 0; row < fs.height; ++row) {
         RowCounters rc;
-        walkRow(fs, row, scratch, rc, [](int, int, int, int, int, bool) { return true; },
-                [](int) {});
+        walkRow(
+            fs, row, scratch, rc, [](int, int, int, int, int, bool) { return true; }, [](int) {});
         REQUIRE(rc.beyondTwo == 0);
         worst = std::max(worst, rc.maxPerVoxelRay);
       }

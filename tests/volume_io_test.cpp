@@ -8,8 +8,6 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
-
-#include "tests/temp_dir.h"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +20,7 @@
 #include <vector>
 
 #include "stimuli/errors.h"
+#include "tests/temp_dir.h"
 
 namespace fs = std::filesystem;
 using vr::InputError;

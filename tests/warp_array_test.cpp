@@ -1,11 +1,11 @@
 // The warp array: its closed form against stage-by-stage PE steps, and the PE's branches.
-#include <catch2/catch.hpp>
+#include "model/warp_array.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
 #include "model/memory.h"
-#include "model/warp_array.h"
 
 using namespace vr;
 
@@ -96,7 +96,8 @@ TEST_CASE("warp_array: targets follow the exact rotation", "[warp]") {
         double exact = (height - 1) / 2.0 + (y - 31.5) * c - (z - 31.5) * s;
         int row = warpTarget(fs, y, z);
         double frac = exact + 0.5 - std::floor(exact + 0.5);
-        if (frac > 1.0 / 1024 && frac < 1 - 1.0 / 1024) REQUIRE(row == int(std::floor(exact + 0.5)));
+        if (frac > 1.0 / 1024 && frac < 1 - 1.0 / 1024)
+          REQUIRE(row == int(std::floor(exact + 0.5)));
         REQUIRE(std::abs(row - exact) <= 0.5 + 1.0 / 1024);
       }
   }

@@ -29,7 +29,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
 #include <volpack.h>
 
 #define DEFAULT_DEN "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den"
@@ -77,16 +76,16 @@ static float GradientRampY[] = {0.0f, 0.0f, 1.0f, 1.0f};
 
 #define IMAGE_SIZE 256
 
-static vpContext *vpc;
+static vpContext* vpc;
 
 /* Every VolPack call goes through this: on failure, name the call and VolPack's message. */
-#define VP_CHECK(call)                                                             \
-  do {                                                                             \
-    if ((call) != VP_OK) {                                                         \
-      fprintf(stderr, "volpack_bench: %s failed: VolPack error: %s\n", #call,      \
-              vpGetErrorString(vpGetError(vpc)));                                  \
-      exit(1);                                                                     \
-    }                                                                              \
+#define VP_CHECK(call)                                                        \
+  do {                                                                        \
+    if ((call) != VP_OK) {                                                    \
+      fprintf(stderr, "volpack_bench: %s failed: VolPack error: %s\n", #call, \
+              vpGetErrorString(vpGetError(vpc)));                             \
+      exit(1);                                                                \
+    }                                                                         \
   } while (0)
 
 static double now_s(void) {
@@ -97,10 +96,10 @@ static double now_s(void) {
 
 /* ---- .den reader (the logic of the examples' denfile.c read_den) ---- */
 
-#define MAP_CUR_VERSION 1         /* current version */
+#define MAP_CUR_VERSION 1           /* current version */
 #define MAP_CUR_VERSION_SWAB 0x0100 /* byte-swapped current version */
 
-static int read_shorts(FILE *fp, short *buf, int n, int swap) {
+static int read_shorts(FILE* fp, short* buf, int n, int swap) {
   if (fread(buf, sizeof(short), (size_t)n, fp) != (size_t)n) return 0;
   if (swap)
     for (int i = 0; i < n; i++) {
@@ -110,7 +109,7 @@ static int read_shorts(FILE *fp, short *buf, int n, int swap) {
   return 1;
 }
 
-static int read_int32(FILE *fp, int *v, int swap) {
+static int read_int32(FILE* fp, int* v, int swap) {
   unsigned char b[4];
   if (fread(b, 1, 4, fp) != 4) return 0;
   unsigned int u;
@@ -123,8 +122,8 @@ static int read_int32(FILE *fp, int *v, int swap) {
 }
 
 /* Returns the densities (malloc'd) and the dimensions, or NULL after a message on stderr. */
-static unsigned char *read_den(const char *path, int *xlen, int *ylen, int *zlen) {
-  FILE *fp = fopen(path, "rb");
+static unsigned char* read_den(const char* path, int* xlen, int* ylen, int* zlen) {
+  FILE* fp = fopen(path, "rb");
   if (!fp) {
     fprintf(stderr, "volpack_bench: cannot open %s\n", path);
     return NULL;
@@ -156,15 +155,14 @@ static unsigned char *read_den(const char *path, int *xlen, int *ylen, int *zlen
     fclose(fp);
     return NULL;
   }
-  const short *len = hdr[8];
-  if (len[0] <= 0 || len[1] <= 0 || len[2] <= 0 ||
-      (long)length != (long)len[0] * len[1] * len[2]) {
+  const short* len = hdr[8];
+  if (len[0] <= 0 || len[1] <= 0 || len[2] <= 0 || (long)length != (long)len[0] * len[1] * len[2]) {
     fprintf(stderr, "volpack_bench: %s has an inconsistent header (%d x %d x %d, length %d)\n",
             path, len[0], len[1], len[2], length);
     fclose(fp);
     return NULL;
   }
-  unsigned char *data = malloc((size_t)length);
+  unsigned char* data = malloc((size_t)length);
   if (!data) {
     fprintf(stderr, "volpack_bench: out of memory\n");
     fclose(fp);
@@ -185,8 +183,8 @@ static unsigned char *read_den(const char *path, int *xlen, int *ylen, int *zlen
 
 /* ---- output ---- */
 
-static int write_pgm(const char *path, const unsigned char *img, int w, int h) {
-  FILE *fp = fopen(path, "wb");
+static int write_pgm(const char* path, const unsigned char* img, int w, int h) {
+  FILE* fp = fopen(path, "wb");
   if (!fp) {
     fprintf(stderr, "volpack_bench: cannot open %s for writing\n", path);
     return 0;
@@ -198,25 +196,26 @@ static int write_pgm(const char *path, const unsigned char *img, int w, int h) {
   return ok;
 }
 
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
+static int cmp_double(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
   return (x > y) - (x < y);
 }
 
-static void usage(FILE *fp) {
+static void usage(FILE* fp) {
   fprintf(fp,
           "usage: volpack_bench [--mode classified|raw] [--repeat K] [--out image.pgm] "
           "[--identity] [den path]\n"
-          "  default den path: " DEFAULT_DEN "\n"
+          "  default den path: " DEFAULT_DEN
+          "\n"
           "  prints one JSON line; render_wall_s is the median seconds per frame of K renders\n");
 }
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   const char *mode = "classified", *out = NULL, *den = DEFAULT_DEN;
   int repeat = 1, identity = 0, have_path = 0;
 
   for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
+    const char* a = argv[i];
     if (!strcmp(a, "--mode") && i + 1 < argc) {
       mode = argv[++i];
       if (strcmp(mode, "classified") && strcmp(mode, "raw")) {
@@ -224,7 +223,7 @@ int main(int argc, char **argv) {
         return 2;
       }
     } else if (!strcmp(a, "--repeat") && i + 1 < argc) {
-      char *end;
+      char* end;
       long k = strtol(argv[++i], &end, 10);
       if (*argv[i] == '\0' || *end != '\0' || k < 1 || k > 100000) {
         fprintf(stderr, "volpack_bench: --repeat takes an integer in 1..100000, got '%s'\n",
@@ -253,7 +252,7 @@ int main(int argc, char **argv) {
   /* Load the densities. */
   double t_load0 = now_s();
   int xlen, ylen, zlen;
-  unsigned char *density = read_den(den, &xlen, &ylen, &zlen);
+  unsigned char* density = read_den(den, &xlen, &ylen, &zlen);
   if (!density) return 1;
   double load_s = now_s() - t_load0;
 
@@ -266,8 +265,8 @@ int main(int argc, char **argv) {
   }
   int density_size = xlen * ylen * zlen;
   int volume_size = density_size * (int)BYTES_PER_VOXEL;
-  RawVoxel *volume = malloc((size_t)volume_size);
-  unsigned char *image = calloc((size_t)IMAGE_SIZE * IMAGE_SIZE, 1);
+  RawVoxel* volume = malloc((size_t)volume_size);
+  unsigned char* image = calloc((size_t)IMAGE_SIZE * IMAGE_SIZE, 1);
   if (!volume || !image) {
     fprintf(stderr, "volpack_bench: out of memory\n");
     return 1;
@@ -279,22 +278,22 @@ int main(int argc, char **argv) {
   VP_CHECK(vpSetVoxelField(vpc, GRADIENT_FIELD, GRADIENT_SIZE, GRADIENT_OFFSET, GRADIENT_MAX));
   VP_CHECK(vpSetRawVoxels(vpc, volume, volume_size, BYTES_PER_VOXEL, xlen * BYTES_PER_VOXEL,
                           ylen * xlen * BYTES_PER_VOXEL));
-  VP_CHECK(vpVolumeNormals(vpc, density, density_size, DENSITY_FIELD, GRADIENT_FIELD,
-                           NORMAL_FIELD));
+  VP_CHECK(
+      vpVolumeNormals(vpc, density, density_size, DENSITY_FIELD, GRADIENT_FIELD, NORMAL_FIELD));
 
   /* Classification function (classifyvolume.c, rendervolume.c). */
   static float density_ramp[DENSITY_MAX + 1];
   static float gradient_ramp[GRADIENT_MAX + 1];
-  vpResult rc = vpRamp(density_ramp, sizeof(float), DENSITY_RAMP_POINTS, DensityRampX,
-                       DensityRampY);
+  vpResult rc =
+      vpRamp(density_ramp, sizeof(float), DENSITY_RAMP_POINTS, DensityRampX, DensityRampY);
   if (rc == VP_OK)
     rc = vpRamp(gradient_ramp, sizeof(float), GRADIENT_RAMP_POINTS, GradientRampX, GradientRampY);
   if (rc != VP_OK) {
     fprintf(stderr, "volpack_bench: vpRamp failed: VolPack error: %s\n", vpGetErrorString(rc));
     return 1;
   }
-  VP_CHECK(vpSetClassifierTable(vpc, DENSITY_PARAM, DENSITY_FIELD, density_ramp,
-                                sizeof(density_ramp)));
+  VP_CHECK(
+      vpSetClassifierTable(vpc, DENSITY_PARAM, DENSITY_FIELD, density_ramp, sizeof(density_ramp)));
   VP_CHECK(vpSetClassifierTable(vpc, GRADIENT_PARAM, GRADIENT_FIELD, gradient_ramp,
                                 sizeof(gradient_ramp)));
   VP_CHECK(vpSetd(vpc, VP_MIN_VOXEL_OPACITY, 0.05));
@@ -311,8 +310,8 @@ int main(int argc, char **argv) {
 
   /* Shading (rendervolume.c). */
   static float shade_table[NORMAL_MAX + 1];
-  VP_CHECK(vpSetLookupShader(vpc, 1, 1, NORMAL_FIELD, shade_table, sizeof(shade_table), 0, NULL,
-                             0));
+  VP_CHECK(
+      vpSetLookupShader(vpc, 1, 1, NORMAL_FIELD, shade_table, sizeof(shade_table), 0, NULL, 0));
   VP_CHECK(vpSetMaterial(vpc, VP_MATERIAL0, VP_AMBIENT, VP_BOTH_SIDES, 0.18, 0.18, 0.18));
   VP_CHECK(vpSetMaterial(vpc, VP_MATERIAL0, VP_DIFFUSE, VP_BOTH_SIDES, 0.35, 0.35, 0.35));
   VP_CHECK(vpSetMaterial(vpc, VP_MATERIAL0, VP_SPECULAR, VP_BOTH_SIDES, 0.39, 0.39, 0.39));
@@ -347,7 +346,7 @@ int main(int argc, char **argv) {
   double shade_table_s = now_s() - t_shade0;
 
   /* The timed renders. */
-  double *times = malloc(sizeof(double) * (size_t)repeat);
+  double* times = malloc(sizeof(double) * (size_t)repeat);
   if (!times) {
     fprintf(stderr, "volpack_bench: out of memory\n");
     return 1;
@@ -370,13 +369,13 @@ int main(int argc, char **argv) {
 
   if (out && !write_pgm(out, image, IMAGE_SIZE, IMAGE_SIZE)) return 1;
 
-  printf("{\"renderer\":\"volpack\",\"mode\":\"%s\",\"image\":%d,\"repeat\":%d,"
-         "\"render_wall_s\":%.9f,\"min_s\":%.9f,\"max_s\":%.9f,\"setup_s\":%.9f,"
-         "\"shade_table_s\":%.9f,\"load_s\":%.9f,\"view\":\"%s\",\"volume_dims\":[%d,%d,%d],"
-         "\"image_mean\":%.3f}\n",
-         mode, IMAGE_SIZE, repeat, median, min_s, max_s, setup_s, shade_table_s, load_s,
-         identity ? "identity" : "examples", xlen, ylen, zlen,
-         sum / (IMAGE_SIZE * IMAGE_SIZE));
+  printf(
+      "{\"renderer\":\"volpack\",\"mode\":\"%s\",\"image\":%d,\"repeat\":%d,"
+      "\"render_wall_s\":%.9f,\"min_s\":%.9f,\"max_s\":%.9f,\"setup_s\":%.9f,"
+      "\"shade_table_s\":%.9f,\"load_s\":%.9f,\"view\":\"%s\",\"volume_dims\":[%d,%d,%d],"
+      "\"image_mean\":%.3f}\n",
+      mode, IMAGE_SIZE, repeat, median, min_s, max_s, setup_s, shade_table_s, load_s,
+      identity ? "identity" : "examples", xlen, ylen, zlen, sum / (IMAGE_SIZE * IMAGE_SIZE));
 
   free(times);
   vpDestroyContext(vpc);
