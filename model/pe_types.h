@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <ostream>
+#include <string>
 
 #include "model/formats.h"
 #include "model/types.h"
@@ -34,6 +35,11 @@ inline std::ostream& operator<<(std::ostream& s, const RayLoad& l) {
 }
 
 // Whether v fits a two's-complement (signed) or plain (unsigned) register of `bits` bits.
+// The SystemC name of an array element: "pe_3_7" (the paper's W(x, y), R(x, y)).
+inline std::string peName(const char* base, int a, int b) {
+  return std::string(base) + "_" + std::to_string(a) + "_" + std::to_string(b);
+}
+
 inline bool fitsSigned(int64_t v, int bits) {
   return bits >= 64 || (v >= -(int64_t(1) << (bits - 1)) && v < (int64_t(1) << (bits - 1)));
 }

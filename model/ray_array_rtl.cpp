@@ -9,12 +9,6 @@ namespace vr {
 
 using namespace sc_core;
 
-namespace {
-std::string indexed(const char* base, int a, int b) {
-  return std::string(base) + "_" + std::to_string(a) + "_" + std::to_string(b);
-}
-}  // namespace
-
 RayArrayRtl::RayArrayRtl(const sc_module_name& name, int rows, int cols, const ResolvedFormats& fmt)
     : sc_module(name),
       clk("clk"),
@@ -36,13 +30,13 @@ RayArrayRtl::RayArrayRtl(const sc_module_name& name, int rows, int cols, const R
   ld_in.init(rows);
   out.init(rows);
   pe.init(size_t(rows) * cols, [&](const char*, size_t i) {
-    return new RayPe(indexed("pe", int(i % cols), int(i / cols)).c_str(), w);
+    return new RayPe(peName("pe", int(i % cols), int(i / cols)).c_str(), w);
   });
   slot.init(size_t(rows) * cols, [&](const char*, size_t i) {
-    return new sc_signal<RayStreamSlot>(indexed("slot", int(i % cols), int(i / cols)).c_str());
+    return new sc_signal<RayStreamSlot>(peName("slot", int(i % cols), int(i / cols)).c_str());
   });
   regs.init(size_t(rows) * cols, [&](const char*, size_t i) {
-    return new sc_signal<RayLoad>(indexed("regs", int(i % cols), int(i / cols)).c_str());
+    return new sc_signal<RayLoad>(peName("regs", int(i % cols), int(i / cols)).c_str());
   });
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < cols; ++x) {

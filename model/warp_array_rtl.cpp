@@ -10,12 +10,6 @@ namespace vr {
 
 using namespace sc_core;
 
-namespace {
-std::string indexed(const char* base, int a, int b) {
-  return std::string(base) + "_" + std::to_string(a) + "_" + std::to_string(b);
-}
-}  // namespace
-
 WarpArrayRtl::WarpArrayRtl(const sc_module_name& name, int stages, int rows,
                            const ResolvedFormats& fmt)
     : sc_module(name),
@@ -38,13 +32,13 @@ WarpArrayRtl::WarpArrayRtl(const sc_module_name& name, int stages, int rows,
   in_cmp.init(H);
   pe.init(size_t(stages) * H, [&](const char*, size_t i) {
     const int s = int(i / H), r = int(i % H);
-    return new WarpPe(indexed("pe", s, r).c_str(), r, w);
+    return new WarpPe(peName("pe", s, r).c_str(), r, w);
   });
   v.init(size_t(stages - 1) * H, [&](const char*, size_t i) {
-    return new sc_signal<WarpVoxel>(indexed("v", int(i / H), int(i % H)).c_str());
+    return new sc_signal<WarpVoxel>(peName("v", int(i / H), int(i % H)).c_str());
   });
   cmp.init(size_t(stages) * H, [&](const char*, size_t i) {
-    return new sc_signal<WarpCompare>(indexed("cmp", int(i / H), int(i % H)).c_str());
+    return new sc_signal<WarpCompare>(peName("cmp", int(i / H), int(i % H)).c_str());
   });
 
   for (int s = 0; s < stages; ++s)
