@@ -72,11 +72,23 @@ namespace vr {
 // Scratch for walkRow: per voxel of a plane-column grid, how many slots the current pass's
 // stream has filled (stamped, so nothing is cleared between passes).
 struct RowScratch {
-  std::vector<uint32_t> stamp;
-  std::vector<uint8_t> count;
+  std::vector<uint32_t> slot;  // stamp << 3 | slots filled
   uint32_t current = 0;
-  explicit RowScratch(size_t cells = 0) : stamp(cells, 0), count(cells, 0) {}
+  explicit RowScratch(size_t cells = 0) : slot(cells, 0) {}
 };
+
+// How many samples a ray takes before its cell leaves the volume: the first step k at which
+// R_z reaches plane lz or R_x leaves [0, lx), from the registers' linear growth (exactly what
+// stepping with rayInside gives; R_z only grows, and a ray starts inside).
+inline int64_t raySampleCount(const RayRegs& r, int32_t dx, int32_t dz, int lx, int lz,
+                              int fracBits) {
+  if (!r.active) return 0;
+  auto ceilDiv = [](int64_t a, int64_t b) { return a <= 0 ? 0 : (a + b - 1) / b; };
+  int64_t k = ceilDiv((int64_t(lz) << fracBits) - r.rz, dz);
+  if (dx > 0) k = std::min(k, ceilDiv((int64_t(lx) << fracBits) - r.rx, dx));
+  if (dx < 0) k = std::min(k, int64_t(r.rx) / -int64_t(dx) + 1);
+  return k;
+}
 
 struct RowCounters : RayPeCounters {
   uint64_t raysActive = 0;
@@ -92,8 +104,14 @@ struct RowCounters : RayPeCounters {
 template <class Visit, class Done>
 void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc, Visit&& visit,
              Done&& done) {
+  // Locals, not fields: the slot stores below may alias any 32-bit field, and the compiler
+  // would reload every one of them each sample.
   const int F = fs.fmt.rayFracBits, lx = fs.dims[0], lz = fs.dims[2];
   const int width = fs.width, rayWidth = fs.fmt.rayWidth, slots = fs.fmt.pvSlots;
+  const int32_t dx = fs.rayDx, dz = fs.rayDz;
+  uint32_t* const slotOf = scratch.slot.data();
+  int maxPerVoxelRay = rc.maxPerVoxelRay;
+  uint64_t beyondTwo = 0, lost = 0;
   for (int first = 0; first < width; first += rayWidth) {
     ++scratch.current;
     const int last = std::min(width, first + rayWidth) - 1;
@@ -102,31 +120,31 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
       if (ray.active) ++rc.raysActive;
       bool wanted = true;
       int prevCell = -1, run = 0;
-      while (ray.active) {
-        const int x = cellOf(ray.rx, F), z = cellOf(ray.rz, F);
+      const uint32_t fresh = scratch.current << 3;
+      const int64_t count = raySampleCount(ray, dx, dz, lx, lz, F);
+      rc.samples += uint64_t(count);
+      int32_t rx = ray.rx, rz = ray.rz;
+      for (int64_t k = count; k > 0; --k, rx += dx, rz += dz) {
+        const int x = cellOf(rx, F), z = cellOf(rz, F);
         const int cell = z * lx + x;
         run = cell == prevCell ? run + 1 : 1;
         prevCell = cell;
-        if (run > 2) ++rc.beyondTwo;
-        if (run > rc.maxPerVoxelRay) rc.maxPerVoxelRay = run;
-        ++rc.samples;
-        if (scratch.stamp[cell] != scratch.current) {
-          scratch.stamp[cell] = scratch.current;
-          scratch.count[cell] = 0;
-        }
-        const bool kept = scratch.count[cell] < slots;
-        if (kept)
-          ++scratch.count[cell];
-        else
-          ++rc.samplesLost;
-        if (wanted) wanted = visit(j, x, z, fractionOf(ray.rx, F), fractionOf(ray.rz, F), kept);
-        ray.rx += fs.rayDx;
-        ray.rz += fs.rayDz;
-        ray.active = rayInside(ray, lx, lz, F);
+        beyondTwo += run > 2;
+        maxPerVoxelRay = std::max(maxPerVoxelRay, run);
+        // The stream's slots for this voxel: empty when first met in this pass.
+        uint32_t slot = slotOf[cell];
+        if ((slot & ~7u) != fresh) slot = fresh;
+        const bool kept = int(slot & 7u) < slots;
+        slotOf[cell] = slot + kept;
+        lost += !kept;
+        if (wanted) wanted = visit(j, x, z, fractionOf(rx, F), fractionOf(rz, F), kept);
       }
       done(j);
     }
   }
+  rc.maxPerVoxelRay = maxPerVoxelRay;
+  rc.beyondTwo += beyondTwo;
+  rc.samplesLost += lost;
 }
 
 // The same row stepped PE by PE: the voxels of every plane stream through the row's PEs
