@@ -39,7 +39,7 @@ struct FrameSetup {
   // direction, as Q1.14 constants.
   int32_t cosX14 = 0, tanX14 = 0, sinY14 = 0, cosY14 = 0;
 
-  // What it cost: the DSP's multiply-adds for this frame (rows + rays).
+  // The values the DSP computes for this frame: one start per source row plus one per ray.
   uint64_t dspOps = 0;
 };
 
