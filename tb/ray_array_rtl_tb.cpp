@@ -353,11 +353,7 @@ TEST_CASE("ray array RTL: the paper's spheres, slot by slot against the arch mod
 }
 
 TEST_CASE("ray array RTL: a random non-cubic volume, slot by slot", "[random]") {
-  const int ny = std::max(2, g->n - 3), nz = std::max(2, g->n * 2 / 3);
-  Volume world(g->n, ny, nz);
-  std::mt19937 rng(g->seed);
-  std::uniform_int_distribution<int> value(0, 255);
-  for (auto& v : world.voxels) v = uint8_t(value(rng));
+  const Volume world = tb::randomNonCubicVolume(g->n, g->seed);
   int ran = 0;
   for (const tb::View& v : g->views) ran += runFrame(world, v);
   CHECK(ran > 0);

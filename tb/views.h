@@ -1,12 +1,16 @@
 // View lists for the array testbenches: --views paper | quick | sweep | T:P,T:P,...
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <ostream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "stimuli/errors.h"
+#include "stimuli/volume.h"
 
 namespace vr::tb {
 
@@ -49,6 +53,16 @@ inline std::vector<View> parseViews(const std::string& spec) {
   }
   if (v.empty()) throw InputError("--views: expected paper, quick, sweep or THETA:PHI,...");
   return v;
+}
+
+// The array testbenches' random volume: n along x, shorter along y and z, so that the swaps
+// give every limited shape.
+inline Volume randomNonCubicVolume(int n, unsigned seed) {
+  Volume world(n, std::max(2, n - 3), std::max(2, n * 2 / 3));
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> value(0, 255);
+  for (auto& v : world.voxels) v = uint8_t(value(rng));
+  return world;
 }
 
 }  // namespace vr::tb
