@@ -58,7 +58,8 @@ target_link_libraries(vr_golden PUBLIC vr_stimuli PkgConfig::GLM Threads::Thread
 file(GLOB VRSIM_TB_SOURCES CONFIGURE_DEPENDS tb/*.cpp)
 list(FILTER VRSIM_TB_SOURCES EXCLUDE REGEX "(_test|vrsim_main|_tb)\\.cpp$|/tb/trace\\.cpp$")
 add_library(vr_tb STATIC ${VRSIM_TB_SOURCES})
-target_link_libraries(vr_tb PUBLIC vr_model vr_golden PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vr_tb PUBLIC vr_model vr_golden vr_systemc PkgConfig::OIIO CLI11::CLI11
+  nlohmann_json::nlohmann_json)
 
 add_executable(vrsim tb/vrsim_main.cpp)
 target_link_libraries(vrsim PRIVATE vr_tb)
@@ -83,9 +84,10 @@ set_target_properties(volpack_bench PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED
 target_include_directories(volpack_bench PRIVATE ${VOLPACK_INCLUDE_DIR})
 target_link_libraries(volpack_bench PRIVATE ${VOLPACK_LIBRARY} m)
 
-# SystemC: PEs, per-PE arrays, their testbenches (issue 4)
+# SystemC: PEs, per-PE arrays, the clocked machine (model/machine), tracing
+file(GLOB VRSIM_MACHINE_SOURCES CONFIGURE_DEPENDS model/machine/*.cpp)
 add_library(vr_systemc STATIC model/warp_pe.cpp model/ray_pe.cpp model/warp_array_rtl.cpp
-  model/ray_array_rtl.cpp tb/trace.cpp)
+  model/ray_array_rtl.cpp tb/trace.cpp ${VRSIM_MACHINE_SOURCES})
 target_link_libraries(vr_systemc PUBLIC vr_model PkgConfig::SYSTEMC)
 # One executable per testbench: sc_main elaborates once and runs a Catch2 session; one ctest
 # entry per process (SystemC cannot elaborate twice in one process).

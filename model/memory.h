@@ -19,6 +19,20 @@ struct LimitedVolume {
   uint8_t at(int x, int y, int z) const { return voxels[(size_t(z) * dims[1] + y) * dims[0] + x]; }
 };
 
+// The write-address generator: the incrementor's (x, y, z) in world order through the three
+// multiplexers and inverters to the limited-view address, as a base and one signed stride
+// per world axis.
+struct SwapAddressGenerator {
+  std::array<int, 3> worldDims{0, 0, 0}, limitedDims{0, 0, 0};
+  int64_t base = 0;
+  std::array<int64_t, 3> strideWorld{0, 0, 0};
+  SwapAddressGenerator() = default;
+  SwapAddressGenerator(const std::array<int, 3>& worldDims, const CoordinateSwap& swap);
+  int64_t address(int x, int y, int z) const {
+    return base + x * strideWorld[0] + y * strideWorld[1] + z * strideWorld[2];
+  }
+};
+
 // Store a world volume through the swap's address remap into out (its storage reused).
 void storeSwapped(const Volume& world, const CoordinateSwap& swap, LimitedVolume& out);
 inline LimitedVolume storeSwapped(const Volume& world, const CoordinateSwap& swap) {

@@ -47,14 +47,39 @@ int sampleDensity(const WarpedVolume& w, int x, int row, int z, int fx, int fz, 
   return int((sum + (int64_t(1) << (shift - 1))) >> shift);
 }
 
-void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTables& t, int x,
-                 int row, int z, int fx, int fz, uint32_t& shade, float& gradMag) {
-  int v[3][3][3];  // v[dz][dy][dx], the 3x3x3 window
+ShadingWindow windowAt(const WarpedVolume& w, int x, int row, int z) {
+  ShadingWindow win;
   const uint8_t* centre = &w.voxels[w.index(x, row, z)];
   const ptrdiff_t rs = ptrdiff_t(w.rowStride()), ps = ptrdiff_t(w.planeStride());
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) v[dz + 1][dy + 1][dx + 1] = centre[dz * ps + dy * rs + dx];
+      for (int dx = -1; dx <= 1; ++dx)
+        win.v[dz + 1][dy + 1][dx + 1] = centre[dz * ps + dy * rs + dx];
+  return win;
+}
+
+int windowDensity(const ShadingWindow& win, int fx, int fz, int fracBits) {
+  const int c = win.v[1][1][1];
+  if ((fx | fz) == 0) return c << kDensityFracBits;
+  const int one = 1 << fracBits;
+  const int ix = fx >= 0 ? 2 : 0, iz = fz >= 0 ? 2 : 0;
+  const int wx = std::abs(fx), wz = std::abs(fz);
+  const int64_t a = int64_t(c) * (one - wx) + int64_t(win.v[1][1][ix]) * wx;
+  const int64_t b = int64_t(win.v[iz][1][1]) * (one - wx) + int64_t(win.v[iz][1][ix]) * wx;
+  const int64_t sum = a * (one - wz) + b * wz;  // 2 fracBits fraction bits
+  const int shift = 2 * fracBits - kDensityFracBits;
+  if (shift <= 0) return int(sum << -shift);
+  return int((sum + (int64_t(1) << (shift - 1))) >> shift);
+}
+
+void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTables& t, int x,
+                 int row, int z, int fx, int fz, uint32_t& shade, float& gradMag) {
+  windowShade(windowAt(w, x, row, z), fs, t, fx, fz, shade, gradMag);
+}
+
+void windowShade(const ShadingWindow& win, const FrameSetup& fs, const ShadingTables& t, int fx,
+                 int fz, uint32_t& shade, float& gradMag) {
+  const uint8_t(&v)[3][3][3] = win.v;
   // Central differences of the window, each interpolated towards the sample across the
   // axes it does not run along (the window holds them there): the row difference over the
   // four voxels of the sample's cell, the column difference between the two planes, the

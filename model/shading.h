@@ -53,6 +53,22 @@ inline uint32_t opacityAt(const ShadingTables& t, int density) {
 void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTables& t, int x,
                  int row, int z, int fx, int fz, uint32_t& shade, float& gradMag);
 
+// The 3x3x3 window of warped voxels around a sample's voxel, v[dz][dy][dx] with the centre at
+// v[1][1][1]: planes z-1, z, z+1 (the stream's V_c, V_b, V_a), rows row-1..row+1 (the
+// neighbouring ray-array rows), columns x-1..x+1 (the stream's neighbours). 0 outside.
+struct ShadingWindow {
+  uint8_t v[3][3][3] = {};
+};
+
+// The same window read from a warped volume.
+ShadingWindow windowAt(const WarpedVolume& w, int x, int row, int z);
+
+// sampleDensity and sampleShade from the window alone: what the clocked shading pipeline
+// computes (bit-identical to the warped-volume forms).
+int windowDensity(const ShadingWindow& win, int fx, int fz, int fracBits);
+void windowShade(const ShadingWindow& win, const FrameSetup& fs, const ShadingTables& t, int fx,
+                 int fz, uint32_t& shade, float& gradMag);
+
 // A screen-buffer pixel being composited.
 struct PixelAccum {
   uint32_t c = 0, a = 0;  // colour and opacity, Q0.accumBits

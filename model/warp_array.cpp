@@ -85,6 +85,45 @@ void warpColumnByStages(const FrameSetup& fs, int z, const uint8_t* column, uint
   for (int r = 0; r < rows; ++r) out[r] = stage[r].valid ? stage[r].va : 0;
 }
 
+void warpStageSources(const FrameSetup& fs, int z, std::vector<int>& sources) {
+  const int ly = fs.dims[1], rows = fs.height, n = fs.warpStages;
+  sources.assign(size_t(n + 1) * rows, -1);
+  std::vector<WarpVoxel> stage(rows), next(rows);
+  std::vector<WarpCompare> cmp(rows);
+  std::vector<int> src(rows, -1), nextSrc(rows, -1);
+  for (int y = 0; y < ly; ++y) {
+    const int entry = y + fs.entryOffset;
+    if (entry < 0 || entry >= rows) continue;
+    stage[entry] = WarpVoxel{0, int16_t(warpTarget(fs, y, z)), true};
+    src[entry] = y;
+  }
+  std::copy(src.begin(), src.end(), sources.begin());
+  for (int s = 0; s < n; ++s) {
+    for (int r = 0; r < rows; ++r) cmp[r] = warpCompare(stage[r], r);
+    for (int r = 0; r < rows; ++r) {
+      const WarpVoxel none{};
+      const WarpCompare noCmp{};
+      const WarpVoxel& below = r > 0 ? stage[r - 1] : none;
+      const WarpVoxel& above = r + 1 < rows ? stage[r + 1] : none;
+      int dropped = 0;
+      next[r] = warpPeStep(below, r > 0 ? cmp[r - 1] : noCmp, stage[r], cmp[r], above,
+                           r + 1 < rows ? cmp[r + 1] : noCmp, dropped);
+      // The same priority as warpPeStep: straight, from below, from above.
+      if (stage[r].valid && cmp[r].eq)
+        nextSrc[r] = src[r];
+      else if (r > 0 && below.valid && cmp[r - 1].gt)
+        nextSrc[r] = src[r - 1];
+      else if (r + 1 < rows && above.valid && cmp[r + 1].lt)
+        nextSrc[r] = src[r + 1];
+      else
+        nextSrc[r] = -1;
+    }
+    std::swap(stage, next);
+    std::swap(src, nextSrc);
+    std::copy(src.begin(), src.end(), sources.begin() + size_t(s + 1) * rows);
+  }
+}
+
 void warpVolume(const FrameSetup& fs, const LimitedVolume& vol, WarpedVolume& w,
                 WarpCounters& counters, int threads) {
   const int lx = fs.dims[0], ly = fs.dims[1], lz = fs.dims[2];

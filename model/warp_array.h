@@ -65,6 +65,12 @@ void warpColumn(const FrameSetup& fs, int zPlane, const uint8_t* column, uint8_t
 void warpColumnByStages(const FrameSetup& fs, int zPlane, const uint8_t* column, uint8_t* out,
                         WarpCounters& counters);
 
+// Which source row y' each PE of the array holds for plane z': sources[step * H + row] after
+// `step` stages (step 0: the entering column at the array's input), -1 for none; steps
+// 0..n. The same shifting as warpColumnByStages, tracking indices instead of voxels (for
+// the clocked model's registers, materialised on demand).
+void warpStageSources(const FrameSetup& fs, int zPlane, std::vector<int>& sources);
+
 // The target row (V_y's integer part) of source row y' in plane z'.
 inline int warpTarget(const FrameSetup& fs, int y, int z) {
   return int((fs.warpStart[y] + int64_t(z) * fs.warpInc) >> fs.fmt.warpFracBits);

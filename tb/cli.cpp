@@ -14,7 +14,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <unistd.h>
 
+#include "model/machine_config.h"
 #include "model/view.h"
 #include "stimuli/atomic_file.h"
 #include "stimuli/errors.h"
@@ -106,7 +108,8 @@ Volume loadVolume(const std::string& spec, const ReadOptions& opts) {
 }
 
 struct RenderArgs {
-  std::string volume, out, engine = "cycle", mode = "surface", stats, vcd;
+  std::vector<std::string> volumes;
+  std::string out, engine = "cycle", mode = "surface", stats, vcd;
   double theta = 0, phi = 0;
   int threshold = 128, imageSize = 0, repeat = 1, threads = 0;
   std::vector<int> dims;
@@ -117,7 +120,17 @@ struct RenderArgs {
   bool gradientOpacity = false, noEarlyTermination = false, noSkipping = false;
   int rayWidth = Formats{}.rayWidth, rayFracBits = Formats{}.rayFracBits;
   int warpFracBits = Formats{}.warpFracBits, coordBits = 0, pvSlots = Formats{}.pvSlots;
+  MachineConfig machine;
+  bool progress = false, quiet = false;
 };
+
+// The image of frame k of a series: IMAGE itself for one frame, else stem_k.ext.
+std::string seriesPath(const std::string& out, size_t k, size_t count) {
+  if (count <= 1) return out;
+  std::filesystem::path p(out);
+  return (p.parent_path() / (p.stem().string() + "_" + std::to_string(k) + p.extension().string()))
+      .string();
+}
 
 int runRender(const RenderArgs& a) {
   auto t0 = Clock::now();
@@ -173,28 +186,54 @@ int runRender(const RenderArgs& a) {
   formats.warpFracBits = a.warpFracBits;
   formats.coordBits = a.coordBits;
   formats.pvSlots = a.pvSlots;
-  Volume vol = loadVolume(a.volume, ro);
+  checkMachineConfig(a.machine);
+  std::vector<Volume> vols;
+  for (const std::string& path : a.volumes) vols.push_back(loadVolume(path, ro));
+  const Volume& vol = vols.front();
   int side = a.imageSize > 0 ? a.imageSize : defaultImageSize(vol);
   p.width = p.height = side;
 
-  // Render K times; the median frame time excludes loading and writing.
-  Image img;
+  // Render: golden and arch K times each (the median frame time excludes loading and
+  // writing); cycle and rtl run the K x volumes frames through one machine.
+  std::vector<Image> images;
   json engineStats;
   std::vector<double> frameTimes;
-  for (int r = 0; r < a.repeat; ++r) {
+  std::vector<const Volume*> series;
+  const bool clocked = engine == Engine::Cycle || engine == Engine::Rtl;
+  SeriesOptions so;
+  so.machine = a.machine;
+  so.vcdPath = a.vcd;
+  so.progress = !a.quiet && (a.progress || isatty(2));
+  if (clocked) {
+    for (int r = 0; r < a.repeat; ++r)
+      for (const Volume& v : vols) series.push_back(&v);
     auto f0 = Clock::now();
-    engineStats = json::object();
-    img = renderFrame(engine, vol, view, p, formats, engineStats, a.vcd);
-    frameTimes.push_back(secondsSince(f0));
+    images = renderSeries(engine, series, view, p, formats, so, engineStats);
+    frameTimes.push_back(secondsSince(f0) / double(series.size()));
+    if (a.repeat > 1) images.erase(images.begin(), images.end() - vols.size());
+  } else {
+    for (const Volume& v : vols) series.push_back(&v);
+    for (int r = 0; r < a.repeat; ++r) {
+      auto f0 = Clock::now();
+      engineStats = json::object();
+      images = renderSeries(engine, series, view, p, formats, so, engineStats);
+      frameTimes.push_back(secondsSince(f0) / double(series.size()));
+    }
   }
-  writeImage(a.out, img);
+  {
+    // Every image or none.
+    std::vector<std::string> paths;
+    for (size_t k = 0; k < images.size(); ++k) paths.push_back(seriesPath(a.out, k, images.size()));
+    writeImages(paths, images);
+  }
+  const Image& img = images.back();
 
   if (!a.stats.empty()) {
     json s;
     s["engine"] = engineName(engine);
     s["image_width"] = img.width;
     s["image_height"] = img.height;
-    s["volume"] = a.volume;
+    s["volume"] = a.volumes.size() == 1 ? json(a.volumes[0]) : json(a.volumes);
     s["volume_dims"] = json::array({vol.nx, vol.ny, vol.nz});
     s["mode"] = modeName(p.mode);
     s["threshold"] = p.threshold;
@@ -333,9 +372,11 @@ int runCli(int argc, char** argv) {
   RenderArgs ra;
   CLI::App* render = app.add_subcommand("render", "Render one view of a volume to an image");
   render
-      ->add_option("--volume", ra.volume,
-                   "Volume file (.raw .nrrd .nhdr .nii .nii.gz .den) or phantom:KIND[:N]")
-      ->required();
+      ->add_option("--volume", ra.volumes,
+                   "Volume file (.raw .nrrd .nhdr .nii .nii.gz .den) or phantom:KIND[:N]; "
+                   "repeat for a series (IMAGE becomes IMAGE_0, IMAGE_1, ...)")
+      ->required()
+      ->take_all();
   render->add_option("--theta", ra.theta,
                      "View azimuth T in degrees: e = (sinP cosT, sinP sinT, cosP)");
   render->add_option("--phi", ra.phi, "View polar angle P in degrees, 0..180");
@@ -390,6 +431,32 @@ int runCli(int argc, char** argv) {
                      "narrowest that holds the volume)");
   render->add_option("--pv-slots", ra.pvSlots, "Hardware: intersection slots per voxel")
       ->capture_default_str();
+  render->add_option("--sys-mhz", ra.machine.sysMHz, "Machine: system clock, MHz")
+      ->capture_default_str();
+  render->add_option("--warp-mhz", ra.machine.warpMHz, "Machine: warp-array clock, MHz")
+      ->capture_default_str();
+  render->add_option("--ray-mhz", ra.machine.rayMHz, "Machine: ray-array clock, MHz")
+      ->capture_default_str();
+  render->add_option("--mem-lines", ra.machine.memLines, "Machine: parallel memory lines")
+      ->capture_default_str();
+  render->add_option("--mem-word-bits", ra.machine.memWordBits, "Machine: memory word width, bits")
+      ->capture_default_str();
+  render->add_option("--mem-ns", ra.machine.memNs, "Machine: memory access time, ns")
+      ->capture_default_str();
+  render->add_option("--fifo-depth", ra.machine.fifoDepth,
+                     "Machine: depth of each clock-crossing FIFO, columns")
+      ->capture_default_str();
+  render->add_option("--shade-pipelines", ra.machine.shadePipelines,
+                     "Machine: rendering pipelines (one sample a system clock each)")
+      ->capture_default_str();
+  render->add_option("--shade-latency", ra.machine.shadeLatency,
+                     "Machine: rendering pipeline latency, system clocks")
+      ->capture_default_str();
+  render->add_option("--dsp-cycles-per-value", ra.machine.dspCyclesPerValue,
+                     "Machine: DSP system clocks per start value it computes")
+      ->capture_default_str();
+  render->add_flag("--progress", ra.progress, "Print a progress line (default: on a terminal)");
+  render->add_flag("--quiet", ra.quiet, "No progress line");
 
   double camTheta = 0, camPhi = 0;
   bool camTable = false;

@@ -2,8 +2,11 @@
 #include "tb/engine.h"
 
 #include "model/arch.h"
+#include "model/machine/machine.h"
 #include "stimuli/errors.h"
 #include "tb/golden/golden.h"
+
+#include <algorithm>
 
 namespace vr {
 
@@ -30,14 +33,134 @@ const char* engineName(Engine e) {
 }
 
 void checkEngineBuilt(Engine e, bool wantVcd) {
-  if (e != Engine::Golden && e != Engine::Arch)
-    throw NotBuiltError(std::string("engine '") + engineName(e) + "' is not built yet");
-  if (wantVcd) throw NotBuiltError("--vcd: waveforms come with the SystemC engines, not built yet");
+  if (wantVcd && (e == Engine::Golden || e == Engine::Arch))
+    throw InputError(std::string("--vcd: the ") + engineName(e) +
+                     " engine has no clocks; waveforms come from the cycle and rtl engines");
+}
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
+  json j;
+  j["frame"] = f.frame;
+  j["cycles"] = f.sysCycles;
+  j["sys_cycles"] = f.sysCycles;
+  j["warp_cycles"] = f.warpCycles;
+  j["ray_cycles"] = f.rayCycles;
+  j["frame_time_ms"] = f.frameTimeMs();
+  j["fps"] = f.frameTimeMs() > 0 ? 1e3 / f.frameTimeMs() : 0.0;
+  j["sys_mhz"] = c.sysMHz;
+  j["warp_mhz"] = c.warpMHz;
+  j["ray_mhz"] = c.rayMHz;
+  j["frame_start_ms"] = f.startNs * 1e-6;
+  j["frame_end_ms"] = f.endNs * 1e-6;
+  j["volume_write_start_ms"] = f.writeStartNs * 1e-6;
+  j["volume_write_end_ms"] = f.writeEndNs * 1e-6;
+  j["dsp_cycles"] = f.dspCycles;
+  j["mem_cycles_per_column"] = f.memCyclesPerColumn;
+  j["columns_read"] = f.columnsRead;
+  j["stalls"] = {{"mem_fifo_full_cycles", f.memStallCycles},
+                 {"warp_starved_cycles", f.warpStarved},
+                 {"warp_backpressure_cycles", f.warpBackpressure},
+                 {"ray_starved_cycles", f.rayStarved},
+                 {"ray_backpressure_cycles", f.rayBackpressure},
+                 {"ray_load_cycles", f.rayLoadCycles},
+                 {"ray_drain_cycles", f.rayDrainCycles},
+                 {"ray_idle_cycles", f.rayIdleCycles},
+                 {"shade_busy_cycles", f.shadeBusyCycles},
+                 {"shade_idle_cycles", f.shadeIdleCycles}};
+  j["fifo_max"] = {{"mem_to_warp", f.fifoMaxMemWarp},
+                   {"warp_to_ray", f.fifoMaxWarpRay},
+                   {"ray_to_shade", f.fifoMaxRayShade}};
+  j["shade_jobs"] = f.jobs;
+  j["voxels_in"] = f.voxelsIn;
+  j["voxels_dropped"] = f.voxelsDropped;
+  j["voxels_cropped"] = f.voxelsCropped;
+  j["rays_active"] = f.raysActive;
+  j["samples"] = f.samples;
+  j["samples_lost"] = f.samplesLost;
+  j["samples_shaded"] = f.samplesShaded;
+  j["max_samples_per_voxel_ray"] = f.maxSamplesPerVoxelRay;
+  j["samples_beyond_two"] = f.beyondTwo;
+  return j;
+}
+
+std::vector<Image> renderMachine(Engine e, const std::vector<const Volume*>& volumes,
+                                 const ViewDecomposition& view, const RenderParams& p,
+                                 const Formats& formats, const SeriesOptions& o, json& stats) {
+  for (const Volume* v : volumes)
+    if (e == Engine::Rtl && std::max({v->nx, v->ny, v->nz}) > kRtlMaxN)
+      throw InputError("the rtl engine builds one SystemC module per PE and takes volumes up to " +
+                       std::to_string(kRtlMaxN) + " voxels a side; use --engine cycle");
+  std::vector<machine::FrameRequest> frames;
+  for (const Volume* v : volumes) frames.push_back(machine::FrameRequest{v, view});
+  machine::RunOptions ro;
+  ro.rtl = e == Engine::Rtl;
+  ro.progress = o.progress;
+  ro.params = p;
+  ro.formats = formats;
+  ro.config = o.machine;
+  ro.vcdPath = o.vcdPath;
+  machine::RunResult r = machine::run(frames, ro);
+  json all = json::array();
+  for (const auto& f : r.frames) all.push_back(machineFrameJson(f, o.machine));
+  for (auto& [k, v] : all.back().items()) stats[k] = v;
+  stats["ray_passes"] = r.sizes.fmt.passes;
+  stats["ray_width"] = r.sizes.cols;
+  stats["warp_stages"] = r.sizes.stages;
+  stats["warp_rows"] = r.sizes.rows;
+  stats["machine"] = {{"mem_lines", o.machine.memLines},
+                      {"mem_word_bits", o.machine.memWordBits},
+                      {"mem_ns", o.machine.memNs},
+                      {"fifo_depth", o.machine.fifoDepth},
+                      {"shade_pipelines", o.machine.shadePipelines},
+                      {"shade_latency", o.machine.shadeLatency},
+                      {"dsp_cycles_per_value", o.machine.dspCyclesPerValue}};
+  stats["formats"] = {{"coord_bits", r.sizes.fmt.coordBits},
+                      {"row_bits", r.sizes.fmt.rowBits},
+                      {"ray_frac_bits", r.sizes.fmt.rayFracBits},
+                      {"warp_frac_bits", r.sizes.fmt.warpFracBits}};
+  const double edges = double(r.sysEdges + r.warpEdges + r.rayEdges);
+  stats["simulation"] = {{"wall_s", r.wallS},
+                         {"simulated_ms", r.simulatedNs * 1e-6},
+                         {"sys_edges", r.sysEdges},
+                         {"warp_edges", r.warpEdges},
+                         {"ray_edges", r.rayEdges},
+                         {"cycles_per_s", r.wallS > 0 ? edges / r.wallS : 0.0},
+                         {"pe_updates", r.peUpdates},
+                         {"pe_updates_per_s", r.wallS > 0 ? double(r.peUpdates) / r.wallS : 0.0}};
+  if (r.frames.size() > 1) stats["frames"] = all;
+  return r.images;
+}
+
+}  // namespace
+
+std::vector<Image> renderSeries(Engine e, const std::vector<const Volume*>& volumes,
+                                const ViewDecomposition& view, const RenderParams& p,
+                                const Formats& formats, const SeriesOptions& o, json& stats) {
+  checkEngineBuilt(e, !o.vcdPath.empty());
+  if (e == Engine::Cycle || e == Engine::Rtl)
+    return renderMachine(e, volumes, view, p, formats, o, stats);
+  std::vector<Image> images;
+  for (const Volume* v : volumes) {
+    stats = json::object();
+    images.push_back(renderFrame(e, *v, view, p, formats, stats));
+  }
+  return images;
 }
 
 Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, const RenderParams& p,
-                  const Formats& formats, nlohmann::ordered_json& stats, const std::string&) {
-  checkEngineBuilt(e, false);
+                  const Formats& formats, nlohmann::ordered_json& stats, const std::string& vcd,
+                  const MachineConfig& machine) {
+  checkEngineBuilt(e, !vcd.empty());
+  if (e == Engine::Cycle || e == Engine::Rtl) {
+    SeriesOptions o;
+    o.machine = machine;
+    o.vcdPath = vcd;
+    return renderMachine(e, {&vol}, view, p, formats, o, stats).front();
+  }
   if (e == Engine::Arch) {
     arch::Stats as;
     Image img = arch::render(vol, view, p, formats, &as);

@@ -59,7 +59,11 @@ std::string oiioError(const std::string& fallback) { return oneLine(OIIO::geterr
 
 }  // namespace
 
-void writeImage(const std::string& path, const Image& img) {
+namespace {
+
+// Write img into `file`'s temporary; the caller commits.
+void writeImageTemp(const std::string& path, const Image& img, AtomicFile*& fileOut,
+                    std::vector<std::unique_ptr<AtomicFile>>& files) {
   std::string extension;
   ImageFormat format = imageFormatOf(path, &extension);
   if (format == ImageFormat::Unknown)
@@ -84,8 +88,10 @@ void writeImage(const std::string& path, const Image& img) {
   const void* data = eightBit ? static_cast<const void*>(bytes.data())
                               : static_cast<const void*>(img.pixels.data());
 
-  // Write to a temporary file beside the target, then rename it into place.
-  AtomicFile file(path, extension);
+  // Write to a temporary file beside the target, renamed into place by the caller.
+  files.push_back(std::make_unique<AtomicFile>(path, extension));
+  AtomicFile& file = *files.back();
+  fileOut = &file;
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(file.tempPath());
   if (!out) failWriteImage(path, oiioError("OpenImageIO has no writer for it"));
   OIIO::ImageSpec spec(img.width, img.height, 1, type);
@@ -100,7 +106,18 @@ void writeImage(const std::string& path, const Image& img) {
   }
   out.reset();
   if (!written) failWriteImage(path, oneLine(error, "OpenImageIO failed to write it"));
-  file.commit();
+}
+
+}  // namespace
+
+void writeImage(const std::string& path, const Image& img) { writeImages({path}, {img}); }
+
+void writeImages(const std::vector<std::string>& paths, const std::vector<Image>& images) {
+  if (paths.size() != images.size()) throw InputError("writeImages: one path per image");
+  std::vector<std::unique_ptr<AtomicFile>> files;
+  AtomicFile* last = nullptr;
+  for (size_t i = 0; i < paths.size(); ++i) writeImageTemp(paths[i], images[i], last, files);
+  for (auto& f : files) f->commit();
 }
 
 Image readImage(const std::string& path) {

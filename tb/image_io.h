@@ -6,12 +6,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "stimuli/image.h"
 
 namespace vr {
 
 void writeImage(const std::string& path, const Image& img);
+// Several images, every one or none (all are written before any is renamed into place).
+void writeImages(const std::vector<std::string>& paths, const std::vector<Image>& images);
 
 // Read an image back (for tests and tools): the first channel as float, 8- and 16-bit
 // integer data scaled to [0, 1] (so a PNG pixel p reads as p / 255).

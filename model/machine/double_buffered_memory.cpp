@@ -1,0 +1,167 @@
+// The double-buffered memory: the TLM write side through the swap, the clocked read side.
+#include "model/machine/double_buffered_memory.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "stimuli/errors.h"
+
+namespace vr::machine {
+
+using namespace sc_core;
+
+uint32_t packSwap(const CoordinateSwap& s) {
+  uint32_t w = 0;
+  for (int a = 0; a < 3; ++a) w |= uint32_t(s.worldAxis[a]) << (2 * a) | uint32_t(s.flip[a]) << (6 + a);
+  return w;
+}
+
+CoordinateSwap unpackSwap(uint32_t w) {
+  CoordinateSwap s;
+  for (int a = 0; a < 3; ++a) {
+    s.worldAxis[a] = int((w >> (2 * a)) & 3u);
+    s.flip[a] = (w >> (6 + a)) & 1u;
+  }
+  return s;
+}
+
+DoubleBufferedMemory::DoubleBufferedMemory(const sc_module_name& name, FrameContext& ctx)
+    : sc_module(name), clk("clk"), go("go"), columns("columns"), host("host"), ctx_(ctx) {
+  host.register_b_transport(this, &DoubleBufferedMemory::b_transport);
+  SC_METHOD(readClock);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+int DoubleBufferedMemory::accessesPerColumn(int ly) const {
+  const int64_t bitsPerAccess = int64_t(ctx_.config.memLines) * ctx_.config.memWordBits;
+  return int((int64_t(ly) * 8 + bitsPerAccess - 1) / bitsPerAccess);
+}
+
+int DoubleBufferedMemory::cyclesPerColumn(int ly) const {
+  const double ns = accessesPerColumn(ly) * ctx_.config.memNs;
+  const double period = 1e3 / ctx_.config.sysMHz;
+  return std::max(1, int(std::ceil(ns / period - 1e-9)));
+}
+
+// The host's writes: control words, then the voxels through the address generator. The
+// delay is the write lines' time for the bytes (the write side has its own lines).
+void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
+  const uint64_t addr = trans.get_address();
+  const unsigned len = trans.get_data_length();
+  const uint8_t* data = trans.get_data_ptr();
+  trans.set_response_status(tlm::TLM_OK_RESPONSE);
+  if (trans.get_command() != tlm::TLM_WRITE_COMMAND || trans.get_byte_enable_ptr()) {
+    trans.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+    return;
+  }
+  auto word = [&](unsigned i) {
+    uint32_t w;
+    std::memcpy(&w, data + 4 * i, 4);
+    return w;
+  };
+  if (addr == kMemCtrlDims && len == 12) {
+    dims_ = {int(word(0)), int(word(1)), int(word(2))};
+    return;
+  }
+  if (addr == kMemCtrlSwap && len == 4) {
+    swap_ = unpackSwap(word(0));
+    return;
+  }
+  if (addr == kMemCtrlBegin) {
+    // A buffer neither full nor being read: wait for one (the read side frees it).
+    wait(delay);
+    delay = SC_ZERO_TIME;
+    while (buf_[0].state != State::Free && buf_[1].state != State::Free) wait(freed_);
+    write_ = buf_[0].state == State::Free ? 0 : 1;
+    Buffer& b = buf_[write_];
+    b.state = State::Writing;
+    gen_ = SwapAddressGenerator(dims_, swap_);
+    b.vol.dims = gen_.limitedDims;
+    b.vol.voxels.assign(size_t(dims_[0]) * dims_[1] * dims_[2], 0);
+    b.written = 0;
+    b.writeStartNs = sc_time_stamp().to_seconds() * 1e9;
+    return;
+  }
+  if (addr < kMemCtrlDims && write_ >= 0) {
+    Buffer& b = buf_[write_];
+    const uint64_t total = b.vol.voxels.size();
+    if (addr + len > total) {
+      trans.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+      return;
+    }
+    // The incrementor: world index -> (x, y, z) -> the swapped address.
+    const int nx = dims_[0], ny = dims_[1];
+    for (unsigned i = 0; i < len; ++i) {
+      const uint64_t w = addr + i;
+      const int x = int(w % nx), y = int((w / nx) % ny), z = int(w / (uint64_t(nx) * ny));
+      b.vol.voxels[size_t(gen_.address(x, y, z))] = data[i];
+    }
+    b.written += len;
+    const int64_t bytesPerAccess = int64_t(ctx_.config.memLines) * ctx_.config.memWordBits / 8;
+    delay += sc_time(double((len + bytesPerAccess - 1) / bytesPerAccess) * ctx_.config.memNs, SC_NS);
+    if (b.written >= total) {
+      b.state = State::Full;
+      b.writeEndNs = (sc_time_stamp() + delay).to_seconds() * 1e9;
+      write_ = -1;
+    }
+    return;
+  }
+  trans.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+}
+
+bool DoubleBufferedMemory::volumeReady() const {
+  return buf_[0].state == State::Full || buf_[1].state == State::Full;
+}
+
+std::array<int, 3> DoubleBufferedMemory::beginRead() {
+  read_ = buf_[0].state == State::Full ? 0 : 1;
+  buf_[read_].state = State::Reading;
+  reading_ = true;
+  pass_ = order_ = z_ = 0;
+  remaining_ = 0;
+  const std::array<int, 3> d = buf_[read_].vol.dims;
+  cyclesPerColumn_ = cyclesPerColumn(d[1]);
+  poolSlots_ = ctx_.config.fifoDepth + 2;
+  poolStride_ = size_t(d[1]);
+  pool_.assign(poolStride_ * poolSlots_, 0);
+  poolNext_ = 0;
+  return d;
+}
+
+void DoubleBufferedMemory::nextColumn() {
+  if (++order_ < ctx_.lx) return;
+  order_ = 0;
+  if (++z_ < ctx_.lz) return;
+  z_ = 0;
+  if (++pass_ < ctx_.passes) return;
+  // The last column of the last pass is read: the buffer is free for the next volume.
+  reading_ = false;
+  buf_[read_].state = State::Free;
+  freed_.notify(SC_ZERO_TIME);
+}
+
+// One system clock of the read side: count down the column's accesses; when it is read,
+// put it in the pool and the FIFO, or hold it (a stall) while the FIFO is full.
+void DoubleBufferedMemory::readClock() {
+  if (!reading_ || !go.read()) return;
+  if (remaining_ == 0) remaining_ = cyclesPerColumn_;
+  if (--remaining_ > 0) return;
+  if (columns->num_free() == 0) {
+    ++stallCycles;
+    remaining_ = 1;  // the column waits in the read register
+    return;
+  }
+  const LimitedVolume& v = buf_[read_].vol;
+  const int x = ctx_.xOfOrder(order_), slot = poolNext_;
+  poolNext_ = (poolNext_ + 1) % poolSlots_;
+  uint8_t* dst = &pool_[size_t(slot) * poolStride_];
+  const size_t lx = size_t(v.dims[0]);
+  const uint8_t* src = &v.voxels[size_t(z_) * v.dims[1] * lx + x];
+  for (int y = 0; y < v.dims[1]; ++y) dst[y] = src[size_t(y) * lx];
+  columns->nb_write(ColumnRef{ctx_.frame, pass_, x, z_, slot});
+  ++ctx_.stats.columnsRead;
+  nextColumn();
+}
+
+}  // namespace vr::machine

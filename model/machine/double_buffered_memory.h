@@ -1,0 +1,90 @@
+// The double-buffered memory (paper section 5.1, Figure 2): two buffers of one volume each.
+// A host or acquisition device writes the next volume through a TLM-2.0 target socket; the
+// incrementor's (x, y, z) passes the coordinate swap (the write-address generator) into the
+// buffer being written. The other buffer is read, a column (every y' of one (x', z')) at a
+// time, into the warp array: `lines` parallel lines of `wordBits`-bit words of `ns` access
+// time, so a column of Ly voxels takes ceil(8 Ly / (lines wordBits)) accesses, rounded up to
+// system clocks.
+//
+// Address map of the socket (byte addresses):
+//   0x0000_0000 + i  voxel i of the volume in world order (x fastest): write only
+//   0x1000_0000      CTRL_DIMS: three 32-bit words NX, NY, NZ
+//   0x1000_0010      CTRL_SWAP: the view's swap, bits 2a..2a+1 the world axis of limited
+//                    axis a, bit 6 + a its flip
+//   0x1000_0020      CTRL_BEGIN: any write starts a volume; it waits (in b_transport) until
+//                    a buffer is free
+// The volume is complete, and its buffer full, when its last voxel has been written.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+#include <vector>
+
+#include "model/machine/frame_context.h"
+#include "model/machine/payloads.h"
+#include "model/memory.h"
+
+namespace vr::machine {
+
+constexpr uint64_t kMemData = 0x00000000, kMemCtrlDims = 0x10000000, kMemCtrlSwap = 0x10000010,
+                   kMemCtrlBegin = 0x10000020;
+
+uint32_t packSwap(const CoordinateSwap& s);
+CoordinateSwap unpackSwap(uint32_t w);
+
+class DoubleBufferedMemory : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk;                    // system clock (read side)
+  sc_core::sc_in<bool> go;                     // the DSP's set-up is loaded: read columns
+  sc_core::sc_fifo_out<ColumnRef> columns;     // to the warp array
+  tlm_utils::simple_target_socket<DoubleBufferedMemory> host;
+
+  SC_HAS_PROCESS(DoubleBufferedMemory);
+  DoubleBufferedMemory(const sc_core::sc_module_name& name, FrameContext& ctx);
+
+  // Read side, for the DSP: is a full buffer waiting; switch to it (the previous read buffer
+  // was freed when its last column was read). Returns its limited-view dims.
+  bool volumeReady() const;
+  std::array<int, 3> beginRead();
+  // Write timing of the volume now in the read buffer.
+  double writeStartNs() const { return buf_[read_].writeStartNs; }
+  double writeEndNs() const { return buf_[read_].writeEndNs; }
+  // The column pool the warp array reads a ColumnRef's voxels from (Ly voxels a slot).
+  const uint8_t* column(int slot) const { return &pool_[size_t(slot) * poolStride_]; }
+  // Accesses and system clocks a column read takes, for a column of ly voxels.
+  int accessesPerColumn(int ly) const;
+  int cyclesPerColumn(int ly) const;
+  bool reading() const { return reading_; }
+  uint64_t stallCycles = 0;
+
+ private:
+  enum class State { Free, Writing, Full, Reading };
+  struct Buffer {
+    State state = State::Free;
+    LimitedVolume vol;
+    uint64_t written = 0;
+    double writeStartNs = 0, writeEndNs = 0;
+  };
+  void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+  void readClock();  // SC_METHOD on clk.pos()
+  void nextColumn();
+
+  FrameContext& ctx_;
+  Buffer buf_[2];
+  int write_ = -1, read_ = 0;
+  std::array<int, 3> dims_{0, 0, 0};
+  CoordinateSwap swap_;
+  SwapAddressGenerator gen_;
+  sc_core::sc_event freed_;
+  // Read side: the column being read and the pool it lands in.
+  bool reading_ = false;
+  int pass_ = 0, order_ = 0, z_ = 0, remaining_ = 0, cyclesPerColumn_ = 1;
+  std::vector<uint8_t> pool_;
+  size_t poolStride_ = 0;
+  int poolSlots_ = 0, poolNext_ = 0;
+};
+
+}  // namespace vr::machine

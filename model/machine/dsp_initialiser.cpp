@@ -1,0 +1,123 @@
+// The DSP initialiser: the frame's set-up and its cost in system clocks.
+#include "model/machine/dsp_initialiser.h"
+
+#include <algorithm>
+
+namespace vr::machine {
+
+using namespace sc_core;
+
+void computeFrameSetup(FrameContext& ctx, const ViewDecomposition& view,
+                       const std::array<int, 3>& dims) {
+  const int n = std::max(dims[0], std::max(dims[1], dims[2]));
+  const int side = (3 * n + 1) / 2;
+  ctx.view = view;
+  ctx.width = ctx.params.width > 0 ? ctx.params.width : side;
+  ctx.height = ctx.params.height > 0 ? ctx.params.height : side;
+  initialiseFrame(view, dims, ctx.width, ctx.height, ctx.formats, ctx.fs);
+  ctx.tables = makeShadingTables(ctx.params, ctx.fs.fmt);
+  ctx.lx = dims[0];
+  ctx.ly = dims[1];
+  ctx.lz = dims[2];
+  ctx.passes = ctx.fs.fmt.passes;
+  ctx.cols = ctx.fs.fmt.rayWidth;
+  // The warp rows' targets per plane (what the row adders and the PEs' comparators give).
+  ctx.planeSource.assign(size_t(ctx.lz) * ctx.height, -1);
+  ctx.planeCounts.assign(ctx.lz, WarpCounters{});
+  for (int z = 0; z < ctx.lz; ++z)
+    warpPlaneMap(ctx.fs, z, &ctx.planeSource[size_t(z) * ctx.height], ctx.planeCounts[z]);
+}
+
+DspInitialiser::DspInitialiser(const sc_module_name& name, FrameContext& ctx,
+                               DoubleBufferedMemory& memory, ScreenBuffer& screen,
+                               const std::vector<FrameRequest>& frames)
+    : sc_module(name),
+      clk("clk"),
+      frame_done("frame_done"),
+      frame_active("frame_active"),
+      setup_ready("setup_ready"),
+      passes_ready("passes_ready"),
+      frame_index("frame_index"),
+      ctx_(ctx),
+      memory_(memory),
+      screen_(screen),
+      frames_(frames) {
+  SC_METHOD(clock);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+void DspInitialiser::beginFrame() {
+  const std::array<int, 3> dims = memory_.beginRead();
+  ctx_.frame = next_;
+  computeFrameSetup(ctx_, frames_[next_].view, dims);
+  ctx_.stats = FrameStats{};
+  ctx_.stats.frame = next_;
+  ctx_.stats.startNs = sc_time_stamp().to_seconds() * 1e9;
+  ctx_.stats.writeStartNs = memory_.writeStartNs();
+  ctx_.stats.writeEndNs = memory_.writeEndNs();
+  ctx_.stats.memCyclesPerColumn = uint64_t(memory_.cyclesPerColumn(ctx_.ly));
+  screen_.reset(ctx_);
+  // The warp rows' start values and increment, and the first pass's rays.
+  const uint64_t values = uint64_t(ctx_.ly) + 1 +
+                          uint64_t(ctx_.height) * (ctx_.passLast(0) - ctx_.passFirst(0) + 1);
+  countdown_ = values * uint64_t(ctx_.config.dspCyclesPerValue);
+  ctx_.stats.dspCycles = countdown_;
+  passesReady_ = 0;
+  frame_active.write(true);
+  frame_index.write(next_);
+  state_ = State::Setup;
+}
+
+void DspInitialiser::endFrame() {
+  FrameStats s = ctx_.stats;
+  s.endNs = sc_time_stamp().to_seconds() * 1e9;
+  // Clock edges of each domain in [start, end): edges lie at whole periods from time 0.
+  auto edges = [&](double mhz) {
+    const double period = 1e3 / mhz;
+    auto upTo = [&](double t) { return uint64_t(std::ceil(t / period - 1e-9)); };
+    return upTo(s.endNs) - upTo(s.startNs);
+  };
+  s.sysCycles = edges(ctx_.config.sysMHz);
+  s.warpCycles = edges(ctx_.config.warpMHz);
+  s.rayCycles = edges(ctx_.config.rayMHz);
+  finished.push_back(s);
+  images.push_back(screen_.image(ctx_));
+  frame_active.write(false);
+  setup_ready.write(false);
+  passes_ready.write(0);
+  ++next_;
+  state_ = State::Idle;
+  if (next_ == int(frames_.size())) sc_stop();
+}
+
+void DspInitialiser::clock() {
+  switch (state_) {
+    case State::Idle:
+      if (next_ < int(frames_.size()) && memory_.volumeReady()) beginFrame();
+      return;
+    case State::Setup:
+    case State::Running:
+      if (state_ == State::Running && frame_done.read() == ctx_.frame) {
+        endFrame();
+        return;
+      }
+      if (passesReady_ >= ctx_.passes) return;
+      if (countdown_ > 0 && --countdown_ > 0) return;
+      // A pass's rays are computed: the next pass's computation starts.
+      ++passesReady_;
+      passes_ready.write(passesReady_);
+      if (state_ == State::Setup) {
+        setup_ready.write(true);
+        state_ = State::Running;
+      }
+      if (passesReady_ < ctx_.passes) {
+        const int p = passesReady_;
+        countdown_ = uint64_t(ctx_.height) * (ctx_.passLast(p) - ctx_.passFirst(p) + 1) *
+                     uint64_t(ctx_.config.dspCyclesPerValue);
+      }
+      return;
+  }
+}
+
+}  // namespace vr::machine

@@ -1,0 +1,78 @@
+// The per-frame state the DSP initialiser computes and every module reads (the values it
+// loads into the arrays' registers and tables), and what the machine measures per frame.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "model/dsp_initialiser.h"
+#include "model/machine_config.h"
+#include "model/shading.h"
+#include "model/view.h"
+#include "model/warp_array.h"
+#include "stimuli/image.h"
+#include "stimuli/render_params.h"
+#include "stimuli/volume.h"
+
+namespace vr::machine {
+
+// One frame the host asks for: a volume (written through the memory's TLM socket while the
+// frame before renders) and a view.
+struct FrameRequest {
+  const Volume* volume = nullptr;
+  ViewDecomposition view;
+};
+
+// What one frame measured. Cycles are clock edges of each domain between the frame's start
+// (the DSP begins) and its end (the last sample composited).
+struct FrameStats {
+  int frame = 0;
+  double startNs = 0, endNs = 0;
+  uint64_t sysCycles = 0, warpCycles = 0, rayCycles = 0;
+  uint64_t dspCycles = 0;            // the DSP's set-up before the first pass
+  uint64_t memCyclesPerColumn = 0;   // system clocks a column read takes
+  uint64_t columnsRead = 0;          // every pass re-reads the volume
+  uint64_t memStallCycles = 0;       // a column read waiting for room in the warp FIFO
+  uint64_t warpStarved = 0, warpBackpressure = 0;  // bubbles entered: no column / no credit
+  uint64_t rayStarved = 0, rayBackpressure = 0;    // bubbles in the stream: same reasons
+  uint64_t rayLoadCycles = 0, rayDrainCycles = 0, rayIdleCycles = 0;
+  uint64_t shadeIdleCycles = 0, shadeBusyCycles = 0;
+  uint64_t jobs = 0;                 // samples issued to the rendering pipelines
+  int fifoMaxMemWarp = 0, fifoMaxWarpRay = 0, fifoMaxRayShade = 0;
+  // The arch engine's counters, which this frame must reproduce.
+  uint64_t voxelsIn = 0, voxelsDropped = 0, voxelsCropped = 0;
+  uint64_t raysActive = 0, samples = 0, samplesLost = 0, samplesShaded = 0, beyondTwo = 0;
+  int maxSamplesPerVoxelRay = 0;
+  // The volume's write through TLM (the host), for this frame's volume.
+  double writeStartNs = 0, writeEndNs = 0;
+  double frameTimeMs() const { return (endNs - startNs) * 1e-6; }
+};
+
+// The frame being rendered: the DSP's results and the shading tables.
+struct FrameContext {
+  int frame = -1;
+  RenderParams params;
+  Formats formats;
+  MachineConfig config;
+  ViewDecomposition view;
+  FrameSetup fs;
+  ShadingTables tables;
+  int width = 0, height = 0;  // image (= ray-array columns x warp rows)
+  int lx = 0, ly = 0, lz = 0;
+  int passes = 1, cols = 1;  // ray-array passes and physical columns
+  // Per plane z': the source row each warp row receives (warpPlaneMap), and one column's
+  // counts of the plane.
+  std::vector<int> planeSource;  // lz x height
+  std::vector<WarpCounters> planeCounts;
+  const int* sourceOfRow(int z) const { return &planeSource[size_t(z) * height]; }
+  // The stream order of the ray array and the memory: column k of a plane is x' = k, or
+  // lx - 1 - k when the rays lean to -x'.
+  int xOfOrder(int k) const { return fs.columnsDescending ? lx - 1 - k : k; }
+  int orderOfX(int x) const { return fs.columnsDescending ? lx - 1 - x : x; }
+  // Pass p's first and last pixel column.
+  int passFirst(int p) const { return p * cols; }
+  int passLast(int p) const { return std::min(width, (p + 1) * cols) - 1; }
+  FrameStats stats;
+};
+
+}  // namespace vr::machine

@@ -1,0 +1,61 @@
+// One elaboration, every frame, then the results.
+#include "model/machine/machine.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+
+#include "stimuli/errors.h"
+
+namespace vr::machine {
+
+using namespace sc_core;
+
+RunResult run(const std::vector<FrameRequest>& frames, const RunOptions& o) {
+  static bool elaborated = false;
+  if (elaborated) throw std::logic_error("the SystemC machine elaborates once per process");
+  // Check every frame before anything is built: bad input is an InputError, not a report.
+  checkFrames(frames, o);
+  elaborated = true;
+  setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
+  // The model's messages go through SystemC's report handler; errors stop the run.
+  sc_report_handler::set_actions("vr/machine", SC_ERROR, SC_DISPLAY | SC_THROW);
+  // "Simulation stopped by user." is the DSP ending the run, not news.
+  sc_report_handler::set_actions("/OSCI/SystemC", SC_INFO, SC_DO_NOTHING);
+  auto t0 = std::chrono::steady_clock::now();
+  auto top = std::make_unique<Top>("top", frames, o);
+  sc_trace_file* tf = nullptr;
+  if (!o.vcdPath.empty()) {
+    std::string base = o.vcdPath;
+    if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
+    tf = sc_create_vcd_trace_file(base.c_str());
+    tf->set_time_unit(1, SC_NS);
+    top->traceTo(tf);
+    if (o.rtl) {
+      for (auto& pe : top->warp.pes()->pe) pe.traceTo(tf);
+      top->warp.pes()->traceTo(tf);
+      for (auto& pe : top->rays.pes()->pe) pe.traceTo(tf);
+      top->rays.pes()->traceTo(tf);
+    }
+  }
+  sc_start();
+  RunResult r;
+  r.wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (tf) sc_close_vcd_trace_file(tf);
+  if (o.progress) std::fprintf(stderr, "\n");
+  r.sizes = top->sizes;
+  r.images = top->dsp.images;
+  r.frames = top->dsp.finished;
+  r.simulatedNs = sc_time_stamp().to_seconds() * 1e9;
+  r.warpEdges = top->warp.edges();
+  r.rayEdges = top->rays.edges();
+  r.sysEdges = uint64_t(r.simulatedNs * o.config.sysMHz * 1e-3);
+  r.peUpdates = uint64_t(r.sizes.stages) * r.sizes.rows * r.warpEdges +
+                uint64_t(r.sizes.rows) * r.sizes.cols * r.rayEdges;
+  if (r.frames.size() != frames.size())
+    throw std::runtime_error("the machine stopped after " + std::to_string(r.frames.size()) +
+                             " of " + std::to_string(frames.size()) + " frames");
+  return r;
+}
+
+}  // namespace vr::machine

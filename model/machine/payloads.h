@@ -1,0 +1,61 @@
+// What the clocked machine's FIFOs carry between its modules and clock domains: references
+// to columns and batches of shading work held in the producer's buffers (the FIFO entry is
+// the handle; the producer's pool holds depth + 2 entries, so a handle in flight is never
+// overwritten). Each has operator==, operator<< and sc_trace, so it shows field by field.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <systemc>
+
+#include "model/shading.h"
+#include "model/types.h"
+
+namespace vr::machine {
+
+// A column of one plane (all rows of one (x', z')): read from memory, or leaving the warp
+// array rotated. `slot` indexes the producer's pool.
+struct ColumnRef {
+  int32_t frame = -1, pass = 0, x = 0, z = 0, slot = -1;
+  bool operator==(const ColumnRef& o) const {
+    return frame == o.frame && pass == o.pass && x == o.x && z == o.z && slot == o.slot;
+  }
+};
+
+// The shading work one column of intersections leaving the ray array gives: `count` jobs in
+// the ray array's pool slot `slot`.
+struct BatchRef {
+  int32_t frame = -1, slot = -1, count = 0;
+  bool operator==(const BatchRef& o) const {
+    return frame == o.frame && slot == o.slot && count == o.count;
+  }
+};
+
+// One sample for a rendering pipeline: its pixel (column, row), the fractional parts and
+// the 3x3x3 window the window builder gathered from the stream.
+struct ShadeJob {
+  uint16_t pixel = 0, row = 0;
+  int16_t fx = 0, fz = 0;
+  ShadingWindow window;
+};
+
+inline std::ostream& operator<<(std::ostream& s, const ColumnRef& c) {
+  return s << "{frame=" << c.frame << " pass=" << c.pass << " x=" << c.x << " z=" << c.z
+           << " slot=" << c.slot << "}";
+}
+inline std::ostream& operator<<(std::ostream& s, const BatchRef& b) {
+  return s << "{frame=" << b.frame << " slot=" << b.slot << " count=" << b.count << "}";
+}
+inline void sc_trace(sc_core::sc_trace_file* tf, const ColumnRef& c, const std::string& n) {
+  sc_core::sc_trace(tf, c.frame, n + ".frame");
+  sc_core::sc_trace(tf, c.pass, n + ".pass");
+  sc_core::sc_trace(tf, c.x, n + ".x");
+  sc_core::sc_trace(tf, c.z, n + ".z");
+}
+inline void sc_trace(sc_core::sc_trace_file* tf, const BatchRef& b, const std::string& n) {
+  sc_core::sc_trace(tf, b.frame, n + ".frame");
+  sc_core::sc_trace(tf, b.count, n + ".count");
+}
+
+}  // namespace vr::machine

@@ -1,0 +1,80 @@
+// The rendering pipelines: issue, shade, composite.
+#include "model/machine/shading_pipeline.h"
+
+namespace vr::machine {
+
+using namespace sc_core;
+
+ShadingPipeline::ShadingPipeline(const sc_module_name& name, FrameContext& ctx,
+                                 const RayArray& rays, ScreenBuffer& screen)
+    : sc_module(name),
+      clk("clk"),
+      in("in"),
+      rays_done("rays_done"),
+      frame_done("frame_done"),
+      ctx_(ctx),
+      rays_(rays),
+      screen_(screen) {
+  SC_METHOD(clock);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+// One sample, as the arch engine evaluates it: shade only what the mode can use.
+void ShadingPipeline::shade(const ShadeJob& job) {
+  PixelAccum& px = screen_.at(job.pixel, job.row);
+  if (px.done) return;
+  const ShadingTables& t = ctx_.tables;
+  const int density = windowDensity(job.window, job.fx, job.fz, ctx_.fs.fmt.rayFracBits);
+  bool needShade = false;
+  if (t.mode == Mode::Surface) needShade = density >= t.threshold << kDensityFracBits;
+  if (t.mode == Mode::Composite) needShade = opacityAt(t, density) > 0;
+  uint32_t s = 0;
+  float gradMag = 0;
+  if (needShade) {
+    windowShade(job.window, ctx_.fs, t, job.fx, job.fz, s, gradMag);
+    ++ctx_.stats.samplesShaded;
+  }
+  compositeSample(t, px, density, s, gradMag);
+}
+
+void ShadingPipeline::clock() {
+  if (ctx_.frame < 0) return;
+  // Issue up to one sample per pipeline, batch after batch.
+  int issued = 0;
+  while (issued < ctx_.config.shadePipelines) {
+    if (!holding_) {
+      if (in->num_available() == 0) break;
+      in->nb_read(batch_);
+      holding_ = true;
+      next_ = 0;
+    }
+    const ShadeJob* jobs = rays_.batch(batch_.slot);
+    while (issued < ctx_.config.shadePipelines && next_ < batch_.count) {
+      shade(jobs[next_++]);
+      ++issued;
+    }
+    if (next_ == batch_.count) holding_ = false;
+  }
+  ctx_.stats.jobs += uint64_t(issued);
+  const int fifoLevel = in->num_available();
+  ctx_.stats.fifoMaxRayShade = std::max(ctx_.stats.fifoMaxRayShade, fifoLevel);
+  if (issued > 0) {
+    ++ctx_.stats.shadeBusyCycles;
+    drain_ = ctx_.config.shadeLatency;
+    return;
+  }
+  if (doneFrame_ == ctx_.frame) return;
+  ++ctx_.stats.shadeIdleCycles;
+  // The frame is done when the ray array has finished, the FIFO is empty and the last
+  // issued sample has reached the screen buffer.
+  if (rays_done.read() != ctx_.frame || holding_ || fifoLevel > 0) return;
+  if (drain_ > 0) {
+    --drain_;
+    return;
+  }
+  doneFrame_ = ctx_.frame;
+  frame_done.write(ctx_.frame);
+}
+
+}  // namespace vr::machine

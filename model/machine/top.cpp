@@ -1,0 +1,157 @@
+// The machine's construction and binding.
+#include "model/machine/top.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+#include "stimuli/errors.h"
+
+namespace vr::machine {
+
+using namespace sc_core;
+
+ArraySizes checkFrames(const std::vector<FrameRequest>& frames, const TopOptions& o) {
+  checkMachineConfig(o.config);
+  if (frames.empty()) throw InputError("no frames to render");
+  ArraySizes s;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const Volume& v = *frames[i].volume;
+    FrameContext ctx;
+    ctx.params = o.params;
+    ctx.formats = o.formats;
+    ctx.config = o.config;
+    computeFrameSetup(ctx, frames[i].view, frames[i].view.swap.limitedDims({v.nx, v.ny, v.nz}));
+    if (i == 0) {
+      s.stages = ctx.fs.warpStages;
+      s.rows = ctx.height;
+      s.cols = ctx.cols;
+      s.fmt = ctx.fs.fmt;
+    } else if (ctx.fs.warpStages != s.stages || ctx.height != s.rows || ctx.cols != s.cols ||
+               ctx.fs.fmt.coordBits != s.fmt.coordBits || ctx.fs.fmt.rowBits != s.fmt.rowBits) {
+      throw InputError("frame " + std::to_string(i) +
+                       ": every volume of a series must need the same arrays (same largest "
+                       "dimension and image size)");
+    }
+  }
+  return s;
+}
+
+static FrameContext contextFor(const TopOptions& o) {
+  FrameContext ctx;
+  ctx.params = o.params;
+  ctx.formats = o.formats;
+  ctx.config = o.config;
+  return ctx;
+}
+
+Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames,
+         const TopOptions& o)
+    : sc_module(name),
+      options(o),
+      sizes(checkFrames(frames, o)),
+      ctx(contextFor(o)),
+      sys_clk("sys_clk", sc_time(1e3 / o.config.sysMHz, SC_NS)),
+      warp_clk("warp_clk", sc_time(1e3 / o.config.warpMHz, SC_NS)),
+      ray_clk("ray_clk", sc_time(1e3 / o.config.rayMHz, SC_NS)),
+      mem_to_warp("mem_to_warp", o.config.fifoDepth),
+      warp_to_ray("warp_to_ray", warpToRayCapacity(o.config.fifoDepth, sizes.stages)),
+      ray_to_shade("ray_to_shade", rayToShadeCapacity(o.config.fifoDepth, sizes.cols)),
+      frame_active("frame_active"),
+      setup_ready("setup_ready"),
+      passes_ready("passes_ready"),
+      frame_index("frame_index"),
+      passes_done("passes_done"),
+      rays_done("rays_done"),
+      frame_done("frame_done"),
+      host("host", frames),
+      memory("memory", ctx),
+      screen("screen"),
+      dsp("dsp", ctx, memory, screen, frames),
+      warp("warp", ctx, memory, o.rtl, sizes.stages, sizes.rows, sizes.fmt),
+      rays("rays", ctx, warp, o.rtl, sizes.rows, sizes.cols, sizes.fmt, o.record),
+      shading("shading", ctx, rays, screen),
+      mem_to_warp_level("mem_to_warp_level"),
+      warp_to_ray_level("warp_to_ray_level"),
+      ray_to_shade_level("ray_to_shade_level"),
+      ray_phase("ray_phase"),
+      ray_pass("ray_pass") {
+  rays_done.write(-1);
+  frame_done.write(-1);
+  frame_index.write(-1);
+
+  host.socket.bind(memory.host);
+  memory.clk(sys_clk);
+  memory.go(setup_ready);
+  memory.columns(mem_to_warp);
+  dsp.clk(sys_clk);
+  dsp.frame_done(frame_done);
+  dsp.frame_active(frame_active);
+  dsp.setup_ready(setup_ready);
+  dsp.passes_ready(passes_ready);
+  dsp.frame_index(frame_index);
+  warp.clk(warp_clk);
+  warp.frame_active(frame_active);
+  warp.in(mem_to_warp);
+  warp.out(warp_to_ray);
+  rays.clk(ray_clk);
+  rays.setup_ready(setup_ready);
+  rays.passes_ready(passes_ready);
+  rays.in(warp_to_ray);
+  rays.out(ray_to_shade);
+  rays.frame_done(rays_done);
+  rays.passes_done(passes_done);
+  shading.clk(sys_clk);
+  shading.in(ray_to_shade);
+  shading.rays_done(rays_done);
+  shading.frame_done(frame_done);
+
+  SC_METHOD(monitor);
+  sensitive << sys_clk.posedge_event();
+  dont_initialize();
+  if (o.progress) {
+    SC_METHOD(progress);
+    sensitive << passes_done << frame_index;
+    dont_initialize();
+  }
+}
+
+void Top::monitor() {
+  const int a = mem_to_warp.num_available(), b = warp_to_ray.num_available();
+  ctx.stats.fifoMaxMemWarp = std::max(ctx.stats.fifoMaxMemWarp, a);
+  ctx.stats.fifoMaxWarpRay = std::max(ctx.stats.fifoMaxWarpRay, b);
+  if (!traced_) return;
+  mem_to_warp_level.write(a);
+  warp_to_ray_level.write(b);
+  ray_to_shade_level.write(ray_to_shade.num_available());
+  ray_phase.write(rays.phase());
+  ray_pass.write(rays.pass());
+}
+
+void Top::progress() {
+  if (frame_index.read() < 0) return;
+  std::fprintf(stderr, "\rvrsim: %s frame %d, pass %d/%d   ", options.rtl ? "rtl" : "cycle",
+               frame_index.read() + 1, passes_done.read(), ctx.passes);
+  std::fflush(stderr);
+}
+
+void Top::traceTo(sc_trace_file* tf) {
+  traced_ = true;
+  const std::string p = std::string(name()) + ".";
+  sc_trace(tf, sys_clk, p + "sys_clk");
+  sc_trace(tf, warp_clk, p + "warp_clk");
+  sc_trace(tf, ray_clk, p + "ray_clk");
+  sc_trace(tf, frame_active, p + "frame_active");
+  sc_trace(tf, setup_ready, p + "setup_ready");
+  sc_trace(tf, passes_ready, p + "passes_ready");
+  sc_trace(tf, frame_index, p + "frame_index");
+  sc_trace(tf, passes_done, p + "passes_done");
+  sc_trace(tf, rays_done, p + "rays_done");
+  sc_trace(tf, frame_done, p + "frame_done");
+  sc_trace(tf, mem_to_warp_level, p + "mem_to_warp_level");
+  sc_trace(tf, warp_to_ray_level, p + "warp_to_ray_level");
+  sc_trace(tf, ray_to_shade_level, p + "ray_to_shade_level");
+  sc_trace(tf, ray_phase, p + "ray_phase");
+  sc_trace(tf, ray_pass, p + "ray_pass");
+}
+
+}  // namespace vr::machine

@@ -1,0 +1,86 @@
+// The whole machine (paper Figure 1): the host's TLM writes into the double-buffered memory,
+// the DSP initialiser, the warp array, the ray array, the rendering pipelines and the screen
+// buffer, in three clock domains (system, warp, ray: sc_clock each) joined by FIFOs.
+//
+//   host --TLM--> memory --mem_to_warp--> warp --warp_to_ray--> rays --ray_to_shade--> shading
+//   (sys clock)           (sys -> warp)         (warp -> ray)          (ray -> sys)   -> screen
+//
+// `rtl` puts the per-PE arrays (WarpArrayRtl, RayArrayRtl) in the arrays' place; the rest of
+// the machine is the same code.
+#pragma once
+
+#include <string>
+#include <systemc>
+#include <vector>
+
+#include "model/machine/double_buffered_memory.h"
+#include "model/machine/dsp_initialiser.h"
+#include "model/machine/frame_context.h"
+#include "model/machine/ray_array.h"
+#include "model/machine/screen_buffer.h"
+#include "model/machine/shading_pipeline.h"
+#include "model/machine/volume_source.h"
+#include "model/machine/warp_array.h"
+
+namespace vr::machine {
+
+struct TopOptions {
+  bool rtl = false;
+  bool record = false;  // cycle: keep what materialising every register needs
+  bool progress = false;
+  RenderParams params;
+  Formats formats;
+  MachineConfig config;
+};
+
+// The arrays' sizes for a run: every frame must share them (they are hardware). Checks each
+// frame's set-up; throws InputError.
+struct ArraySizes {
+  int stages = 0, rows = 0, cols = 0;
+  ResolvedFormats fmt;
+};
+ArraySizes checkFrames(const std::vector<FrameRequest>& frames, const TopOptions& o);
+
+// The arrays cannot stall mid-stream (a column in flight moves on every clock), so each one
+// enters a column only with credit for it and for every column already inside, and the FIFO
+// after it holds that many beyond the configured depth (a skid buffer the array's length).
+inline int warpToRayCapacity(int depth, int stages) { return depth + stages + 1; }
+inline int rayToShadeCapacity(int depth, int cols) { return depth + cols + 2; }
+
+class Top : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(Top);
+  Top(const sc_core::sc_module_name& name, const std::vector<FrameRequest>& frames,
+      const TopOptions& options);
+
+  // Trace the machine's clocks, handshakes and FIFO levels (and with rtl, nothing of the
+  // PEs: tb/trace.h traces those).
+  void traceTo(sc_core::sc_trace_file* tf);
+
+  const TopOptions options;
+  const ArraySizes sizes;
+  FrameContext ctx;
+
+  sc_core::sc_clock sys_clk, warp_clk, ray_clk;
+  sc_core::sc_fifo<ColumnRef> mem_to_warp, warp_to_ray;
+  sc_core::sc_fifo<BatchRef> ray_to_shade;
+  sc_core::sc_signal<bool> frame_active, setup_ready;
+  sc_core::sc_signal<int> passes_ready, frame_index, passes_done, rays_done, frame_done;
+
+  VolumeSource host;
+  DoubleBufferedMemory memory;
+  ScreenBuffer screen;
+  DspInitialiser dsp;
+  WarpArray warp;
+  RayArray rays;
+  ShadingPipeline shading;
+
+ private:
+  void monitor();   // FIFO levels for the waveform (system clock)
+  void progress();  // a progress line on a terminal
+  sc_core::sc_signal<int> mem_to_warp_level, warp_to_ray_level, ray_to_shade_level;
+  sc_core::sc_signal<int> ray_phase, ray_pass;
+  bool traced_ = false;
+};
+
+}  // namespace vr::machine

@@ -1,0 +1,33 @@
+// The clocked machine's parameters beside the formats: clock domains, memory, FIFOs,
+// shading pipelines, DSP. Defaults are the paper's configuration where it gives one
+// (20 / 25 / 38 MHz, 3 memory lines of 10 ns parts); the rest are argued in
+// docs/architecture.md ("The clocked machine").
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace vr {
+
+struct MachineConfig {
+  // Clock domains, MHz.
+  double sysMHz = 20.0;   // memory read side, DSP, shading pipelines, screen buffer
+  double warpMHz = 38.0;  // the warp array (the paper's switch-level figure)
+  double rayMHz = 25.0;   // the ray array (the paper's switch-level figure)
+  // Double-buffered memory: parallel lines, word width, access time.
+  int memLines = 3;
+  int memWordBits = 128;
+  double memNs = 10.0;
+  // Depth, in columns, of each clock-domain-crossing FIFO (memory -> warp -> ray -> shading).
+  int fifoDepth = 16;
+  // Rendering pipelines after the ray array; each takes one sample a system clock.
+  int shadePipelines = 48;
+  int shadeLatency = 6;  // system clocks from a sample's issue to its pixel update
+  // DSP initialiser: system clocks per value it computes (a start value or an increment).
+  int dspCyclesPerValue = 1;
+};
+
+// Throws InputError naming the parameter out of range.
+void checkMachineConfig(const MachineConfig& c);
+
+}  // namespace vr
