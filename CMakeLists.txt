@@ -91,9 +91,9 @@ add_library(vr_systemc STATIC model/warp_pe.cpp model/ray_pe.cpp model/warp_arra
 target_link_libraries(vr_systemc PUBLIC vr_model PkgConfig::SYSTEMC)
 # One executable per testbench: sc_main elaborates once and runs a Catch2 session; one ctest
 # entry per process (SystemC cannot elaborate twice in one process).
-foreach(vrsim_tb warp_pe_tb ray_pe_tb warp_array_rtl_tb ray_array_rtl_tb)
+foreach(vrsim_tb warp_pe_tb ray_pe_tb warp_array_rtl_tb ray_array_rtl_tb machine_tb)
   add_executable(${vrsim_tb} tb/${vrsim_tb}.cpp)
-  target_link_libraries(${vrsim_tb} PRIVATE vr_systemc Catch2::Catch2)
+  target_link_libraries(${vrsim_tb} PRIVATE vr_systemc vr_golden Catch2::Catch2)
 endforeach()
 add_test(NAME warp_pe_tb COMMAND warp_pe_tb)
 add_test(NAME ray_pe_tb COMMAND ray_pe_tb)
@@ -103,6 +103,24 @@ add_test(NAME warp_array_rtl_tb_crop COMMAND warp_array_rtl_tb --n 12 --rows 10)
 add_test(NAME ray_array_rtl_tb_n16 COMMAND ray_array_rtl_tb --n 16)
 add_test(NAME ray_array_rtl_tb_n16_passes COMMAND ray_array_rtl_tb --n 16 --ray-width 10)
 add_test(NAME ray_array_rtl_tb_n32 COMMAND ray_array_rtl_tb --n 32 --views 45:45,200:140)
+# The whole machine (tb/machine_tb.cpp): frames of the paper's scenes against arch (bit for
+# bit) and golden (the measured bound), a series of volumes through the double buffer, and
+# cycle against rtl register for register on small random and phantom volumes.
+foreach(vrsim_mode surface composite mip)
+  add_test(NAME machine_tb_spheres_${vrsim_mode}
+    COMMAND machine_tb --volume spheres --n 40 --views quick --mode ${vrsim_mode})
+  add_test(NAME machine_tb_brainsmall_${vrsim_mode}
+    COMMAND machine_tb --volume brainsmall --views quick --mode ${vrsim_mode})
+  list(APPEND VRSIM_MACHINE_TESTS machine_tb_spheres_${vrsim_mode} machine_tb_brainsmall_${vrsim_mode})
+endforeach()
+add_test(NAME machine_tb_series COMMAND machine_tb --series --n 32 --views quick --ray-width 16)
+add_test(NAME machine_tb_rtl_random COMMAND machine_tb --check rtl --volume random --n 16
+  --views sweep --mode mip --ray-width 10)
+add_test(NAME machine_tb_rtl_spheres COMMAND machine_tb --check rtl --volume spheres --n 20
+  --views quick --mode composite --ray-width 12)
+list(APPEND VRSIM_MACHINE_TESTS machine_tb_series machine_tb_rtl_random machine_tb_rtl_spheres)
+set_tests_properties(${VRSIM_MACHINE_TESTS} PROPERTIES LABELS "systemc;machine")
+
 # Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must
 # name signals the dump holds (skipped, exit 77, without vcd2fst).
 foreach(vrsim_array warp ray)

@@ -26,6 +26,7 @@
 #include "tb/compare.h"
 #include "tb/engine.h"
 #include "tb/image_io.h"
+#include "tb/sweep.h"
 
 namespace vr {
 namespace {
@@ -501,7 +502,8 @@ int runCli(int argc, char** argv) {
   compare->add_option("--out", ca.out, "Per-view CSV")->required();
 
   CLI::App* sweep = app.add_subcommand("sweep", "Sweep configurations on the cycle model (CSV)");
-  sweep->allow_extras();
+  SweepArgs sa;
+  addSweepOptions(sweep, sa);
 
   try {
     app.parse(argc, argv);
@@ -532,7 +534,7 @@ int runCli(int argc, char** argv) {
     }
     if (*phantom) return runPhantom(pa);
     if (*compare) return runCompare(ca);
-    if (*sweep) throw NotBuiltError("vrsim sweep: not built yet (it needs the cycle engine)");
+    if (*sweep) return runSweep(sa);
   } catch (const InputError& e) {
     std::fprintf(stderr, "vrsim: %s\n", e.what());
     return 2;

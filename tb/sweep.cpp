@@ -336,6 +336,7 @@ std::vector<std::string> childEnvironment() {
 // Check every option before any work (InputError naming the problem).
 void checkSweepArgs(const SweepArgs& a, const std::vector<SweepKey>& keys) {
   if (keys.empty()) throw InputError("sweep needs at least one --set KEY=V1,V2,...");
+  if (a.out.empty()) throw InputError("sweep needs --out FILE.csv");
   Engine e = parseEngine(a.engine);
   if (a.mode != "surface" && a.mode != "composite" && a.mode != "mip")
     throw InputError("unknown mode '" + a.mode + "' (surface, composite or mip)");
@@ -352,7 +353,6 @@ void checkSweepArgs(const SweepArgs& a, const std::vector<SweepKey>& keys) {
     if (a.volume.rfind("phantom:", 0) != 0 && !fs::is_regular_file(a.volume, ec))
       throw InputError("volume " + a.volume + " does not exist");
   }
-  if (a.out.empty()) throw InputError("sweep needs --out FILE.csv");
   if (lowerExtension(a.out) != ".csv") throw InputError("--out must name a .csv file: " + a.out);
   std::string dir = parentFolder(a.out);
   std::error_code ec;

@@ -139,20 +139,60 @@ TEST_CASE("cli: bad input gives one line on stderr, exit 2, no output file", "[c
   }
 }
 
-TEST_CASE("cli: engines not built yet say so and exit 2", "[cli]") {
+TEST_CASE("cli: cycle and rtl render what arch renders, with the machine's timing", "[cli]") {
   TempDir t;
   const std::string d = t.path.string();
+  const std::string args = "render --volume phantom:spheres:16 --theta 45 --phi 45 --ray-width 8 ";
+  REQUIRE(vrsim(args + "--engine arch --out " + d + "/arch.png", t.path).status == 0);
   for (const char* e : {"cycle", "rtl"}) {
-    Run r = vrsim(
-        std::string("render --volume phantom:sphere:12 --engine ") + e + " --out " + d + "/x.png",
-        t.path);
+    INFO(e);
+    Run r = vrsim(args + "--engine " + e + " --out " + d + "/" + e + ".png --stats " + d + "/" +
+                      e + ".json --vcd " + d + "/" + e + ".vcd",
+                  t.path);
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());  // no banner, no progress line off a terminal
+    CHECK(slurpBytes(d + "/" + e + ".png") == slurpBytes(d + "/arch.png"));
+    const std::string stats = slurpBytes(d + "/" + e + ".json");
+    for (const char* key : {"\"cycles\"", "\"frame_time_ms\"", "\"fps\"", "\"sys_mhz\": 20",
+                            "\"warp_mhz\": 38", "\"ray_mhz\": 25", "\"stalls\"", "\"wall_s\""})
+      CHECK(stats.find(key) != std::string::npos);
+    const std::string vcd = slurpBytes(d + "/" + e + ".vcd");
+    CHECK(vcd.find("$enddefinitions") != std::string::npos);
+    CHECK(vcd.find("ray_clk") != std::string::npos);
+  }
+  // The rtl waveform holds every PE.
+  CHECK(slurpBytes(d + "/rtl.vcd").find("pe_0_0") != std::string::npos);
+}
+
+TEST_CASE("cli: a series of volumes renders frame by frame through the double buffer", "[cli]") {
+  TempDir t;
+  const std::string d = t.path.string();
+  Run r = vrsim("render --volume phantom:spheres:16 --volume phantom:box:16 --theta 30 --phi 60 "
+                "--engine cycle --out " + d + "/f.png --stats " + d + "/f.json",
+                t.path);
+  REQUIRE(r.status == 0);
+  CHECK(fs::exists(d + "/f_0.png"));
+  CHECK(fs::exists(d + "/f_1.png"));
+  CHECK_FALSE(fs::exists(d + "/f.png"));
+  CHECK(slurpBytes(d + "/f_0.png") != slurpBytes(d + "/f_1.png"));
+  CHECK(slurpBytes(d + "/f.json").find("\"frames\"") != std::string::npos);
+}
+
+TEST_CASE("cli: bad machine input is one line, exit 2, no file", "[cli]") {
+  TempDir t;
+  const std::string d = t.path.string();
+  for (const char* bad : {"--engine cycle --sys-mhz 0", "--engine cycle --fifo-depth 1",
+                          "--engine cycle --mem-word-bits 12", "--engine cycle --shade-pipelines 0",
+                          "--engine golden --vcd x.vcd", "--engine rtl --image-size 8 --volume-size"}) {
+    std::string cmd = std::string("render --volume phantom:spheres:16 --out ") + d + "/x.png " + bad;
+    if (std::string(bad).find("--volume-size") != std::string::npos)
+      cmd = "render --volume phantom:spheres:80 --engine rtl --out " + d + "/x.png";
+    INFO(cmd);
+    Run r = vrsim(cmd, t.path);
     CHECK(r.status == 2);
-    CHECK(r.err.find("not built yet") != std::string::npos);
+    CHECK(countLines(r.err) == 1);
     CHECK_FALSE(fs::exists(d + "/x.png"));
   }
-  Run r = vrsim("sweep --set n=32 --out " + d + "/s.csv", t.path);
-  CHECK(r.status == 2);
-  CHECK(r.err.find("not built yet") != std::string::npos);
 }
 
 TEST_CASE("cli: render, stats and repeat; the same inputs give the same bytes", "[cli]") {

@@ -35,11 +35,12 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Run vrsim with args (a shell fragment), capturing stdout and stderr.
+// Run vrsim with args (a shell fragment), capturing stdout and stderr (SystemC's banner off:
+// these tests are about the sweep).
 Run vrsim(const std::string& args, const fs::path& dir) {
   fs::path outFile = dir / "stdout.txt", errFile = dir / "stderr.txt";
-  std::string cmd = std::string(VRSIM_BINARY) + " " + args + " >" + outFile.string() + " 2>" +
-                    errFile.string() + " </dev/null";
+  std::string cmd = "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + std::string(VRSIM_BINARY) + " " +
+                    args + " >" + outFile.string() + " 2>" + errFile.string() + " </dev/null";
   int rc = std::system(cmd.c_str());
   Run r;
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);

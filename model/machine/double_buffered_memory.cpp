@@ -80,6 +80,7 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
     b.vol.dims = gen_.limitedDims;
     b.vol.voxels.assign(size_t(dims_[0]) * dims_[1] * dims_[2], 0);
     b.written = 0;
+    b.sequence = sequence_++;
     b.writeStartNs = sc_time_stamp().to_seconds() * 1e9;
     return;
   }
@@ -115,7 +116,11 @@ bool DoubleBufferedMemory::volumeReady() const {
 }
 
 std::array<int, 3> DoubleBufferedMemory::beginRead() {
-  read_ = buf_[0].state == State::Full ? 0 : 1;
+  // The older of the full buffers (both are full when the next volume is already in).
+  if (buf_[0].state == State::Full && buf_[1].state == State::Full)
+    read_ = buf_[0].sequence < buf_[1].sequence ? 0 : 1;
+  else
+    read_ = buf_[0].state == State::Full ? 0 : 1;
   buf_[read_].state = State::Reading;
   reading_ = true;
   pass_ = order_ = z_ = 0;

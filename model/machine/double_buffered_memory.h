@@ -66,6 +66,7 @@ class DoubleBufferedMemory : public sc_core::sc_module {
     State state = State::Free;
     LimitedVolume vol;
     uint64_t written = 0;
+    uint64_t sequence = 0;  // volumes are read in the order they were written
     double writeStartNs = 0, writeEndNs = 0;
   };
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
@@ -75,6 +76,7 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   FrameContext& ctx_;
   Buffer buf_[2];
   int write_ = -1, read_ = 0;
+  uint64_t sequence_ = 0;
   std::array<int, 3> dims_{0, 0, 0};
   CoordinateSwap swap_;
   SwapAddressGenerator gen_;

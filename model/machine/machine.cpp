@@ -17,7 +17,7 @@ RunResult run(const std::vector<FrameRequest>& frames, const RunOptions& o) {
   // Check every frame before anything is built: bad input is an InputError, not a report.
   checkFrames(frames, o);
   elaborated = true;
-  setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
   // The model's messages go through SystemC's report handler; errors stop the run.
   sc_report_handler::set_actions("vr/machine", SC_ERROR, SC_DISPLAY | SC_THROW);
   // "Simulation stopped by user." is the DSP ending the run, not news.

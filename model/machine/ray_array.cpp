@@ -86,6 +86,7 @@ void RayArray::beginFrame() {
   planes_.assign(size_t(ringPlanes_) * ctx_.lx * rows_, 0);
   head_.assign(size_t(ctx_.lx) * ctx_.lz, -1);
   if (rtl_) {
+    rtlBase_ = pes_->counters();
     pe_lx.write(uint16_t(ctx_.lx));
     pe_lz.write(uint16_t(ctx_.lz));
   }
@@ -397,6 +398,13 @@ void RayArray::clock() {
       // Every slot has left: the builder's last column has no right-hand neighbour.
       finishColumn(*p1_, p0_, nullptr, wrote);
       p0_->valid = p1_->valid = false;
+      if (rtl_) {
+        // The PEs' own counters, since the frame began.
+        const RayPeCounters c = pes_->counters();
+        ctx_.stats.samples = c.samples - rtlBase_.samples;
+        ctx_.stats.samplesLost = c.samplesLost - rtlBase_.samplesLost;
+        ctx_.stats.beyondTwo = c.beyondTwo - rtlBase_.beyondTwo;
+      }
       passes_done.write(pass_ + 1);
       if (++pass_ == ctx_.passes) {
         doneFrame_ = ctx_.frame;

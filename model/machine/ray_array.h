@@ -110,6 +110,7 @@ class RayArray : public sc_core::sc_module {
   std::vector<std::deque<std::pair<uint64_t, RayLoad>>> pending_;
   // rtl: the per-PE array and its signals.
   std::unique_ptr<RayArrayRtl> pes_;
+  RayPeCounters rtlBase_;
   sc_core::sc_signal<bool> pe_load;
   sc_core::sc_signal<uint16_t> pe_lx, pe_lz;
   sc_core::sc_vector<sc_core::sc_signal<RayStreamSlot>> pe_in, pe_out;

@@ -1,0 +1,300 @@
+// The whole machine, frame by frame, against the engines above it. One testbench, two checks:
+//
+//   --check arch (default): one `cycle` machine renders a series of frames (every view of
+//     --views, for each volume of the series); each image must equal the arch engine's bit
+//     for bit, with the same counters, and lie within the measured bound of the golden
+//     caster; volume k + 1 must be written through TLM while frame k renders.
+//   --check rtl: a `cycle` and an `rtl` machine (the per-PE arrays) run the same frames side
+//     by side from clocks of the same periods; at every falling edge of the warp and ray
+//     clocks a scoreboard compares every PE's registers (warp: V_a, V_y, valid; ray: the
+//     stream slot and the ray registers) and stops at the first mismatch with the clock,
+//     the PE, its input and both values. Images and cycle counts must agree too.
+//
+//   machine_tb [--check arch|rtl] [--volume spheres|brainsmall|random|box] [--n N]
+//              [--series] [--mode surface|composite|mip] [--views LIST] [--ray-width C]
+//              [--image W] [--vcd FILE] [Catch2 options]
+#define CATCH_CONFIG_RUNNER
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <systemc>
+#include <vector>
+
+#include "model/arch.h"
+#include "model/machine/machine.h"
+#include "model/machine/top.h"
+#include "stimuli/errors.h"
+#include "stimuli/phantom_kind.h"
+#include "stimuli/volume_io.h"
+#include "tb/golden/golden.h"
+#include "tb/sc_catch.h"
+#include "tb/views.h"
+
+using namespace vr;
+using namespace sc_core;
+
+namespace {
+
+struct Setup {
+  std::string check = "arch", volume = "spheres", mode = "surface", views = "quick", vcd;
+  int n = 40, rayWidth = 40, image = 0;
+  bool series = false;
+  std::vector<Volume> volumes;
+  std::vector<machine::FrameRequest> frames;
+  machine::TopOptions options;
+  machine::Top* cycle = nullptr;
+  machine::Top* rtl = nullptr;
+  uint64_t warpChecks = 0, rayChecks = 0;
+};
+Setup* g = nullptr;
+
+// Every register of both machines' arrays after each rising edge, compared at the falling
+// edge (the registers are stable there).
+class Scoreboard : public sc_module {
+ public:
+  SC_HAS_PROCESS(Scoreboard);
+  Scoreboard(const sc_module_name& name, machine::Top& a, machine::Top& b)
+      : sc_module(name), a_(a), b_(b) {
+    SC_METHOD(checkWarp);
+    sensitive << a.warp_clk.negedge_event();
+    dont_initialize();
+    SC_METHOD(checkRays);
+    sensitive << a.ray_clk.negedge_event();
+    dont_initialize();
+  }
+
+ private:
+  void checkWarp() {
+    if (tb::stopped()) return;
+    machine::WarpArray &wa = a_.warp, &wb = b_.warp;
+    for (int s = 0; s < wa.stages(); ++s)
+      for (int r = 0; r < wa.rows(); ++r) {
+        const WarpVoxel va = wa.registerAt(s, r), vb = wb.registerAt(s, r);
+        ++g->warpChecks;
+        if (va == vb) continue;
+        std::ostringstream m;
+        m << "warp clock " << wa.edges() << " (frame " << a_.ctx.frame << "): PE (stage " << s
+          << ", row " << r << ") cycle " << va << " rtl " << vb;
+        if (s > 0) {
+          m << "; inputs below/straight/above at the clock before: ";
+          for (int d = -1; d <= 1; ++d)
+            if (r + d >= 0 && r + d < wa.rows()) m << wb.registerAt(s - 1, r + d) << " ";
+        }
+        tb::mismatch(m.str());
+        return;
+      }
+  }
+  void checkRays() {
+    if (tb::stopped()) return;
+    machine::RayArray &ra = a_.rays, &rb = b_.rays;
+    for (int y = 0; y < ra.rows(); ++y)
+      for (int x = 0; x < ra.cols(); ++x) {
+        const RayStreamSlot sa = ra.slotAt(x, y), sb = rb.slotAt(x, y);
+        const RayLoad la = ra.regsAt(x, y), lb = rb.regsAt(x, y);
+        ++g->rayChecks;
+        if (sa == sb && la == lb) continue;
+        std::ostringstream m;
+        m << "ray clock " << ra.edges() << " (frame " << a_.ctx.frame << ", pass " << ra.pass()
+          << ", phase " << ra.phase() << "): PE (" << x << ", " << y << ")";
+        if (sa != sb) m << " slot: cycle " << sa << " rtl " << sb;
+        if (la != lb) m << " registers: cycle " << la << " rtl " << lb;
+        if (x + 1 < ra.cols()) m << "; input slot (PE " << x + 1 << "): " << rb.slotAt(x + 1, y);
+        tb::mismatch(m.str());
+        return;
+      }
+  }
+  machine::Top &a_, &b_;
+};
+
+Volume makeVolume(const std::string& kind, int n, unsigned seed) {
+  if (kind == "random") return tb::randomNonCubicVolume(n, seed);
+  if (kind == "brainsmall") return readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den");
+  return makePhantom(kind, {n, n, n}, PhantomOptions{});
+}
+
+// The largest per-view RMSE of arch against golden measured over 214 views
+// (tests/arch_accuracy_test.cpp, docs/architecture.md "Accuracy"), plus 5%: cycle equals
+// arch, so it is the cycle engine's bound too.
+double goldenBound(const std::string& volume, Mode m) {
+  if (volume == "spheres") return (m == Mode::Surface ? 19.36 : m == Mode::Composite ? 9.49 : 7.76) * 1.05;
+  if (volume == "brainsmall") return (m == Mode::Surface ? 22.27 : m == Mode::Composite ? 5.10 : 2.69) * 1.05;
+  if (volume == "box") return (m == Mode::Surface ? 20.54 : m == Mode::Composite ? 8.75 : 9.33) * 1.05;
+  return -1;  // random data: no measured bound
+}
+
+double rmse255(const Image& a, const Image& b) {
+  double s = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    const double d = 255.0 * (a.pixels[i] - b.pixels[i]);
+    s += d * d;
+  }
+  return std::sqrt(s / double(a.pixels.size()));
+}
+
+const machine::DspInitialiser& dspOf(const machine::Top* t) { return t->dsp; }
+
+}  // namespace
+
+TEST_CASE("machine: every frame runs to the end", "[machine]") {
+  sc_start();
+  REQUIRE(tb::errorCount() == 0);
+  REQUIRE(dspOf(g->cycle).finished.size() == g->frames.size());
+  if (g->rtl) REQUIRE(dspOf(g->rtl).finished.size() == g->frames.size());
+}
+
+TEST_CASE("machine: every frame equals arch, bit for bit", "[machine]") {
+  const auto& dsp = dspOf(g->cycle);
+  REQUIRE(dsp.images.size() == g->frames.size());
+  for (size_t k = 0; k < g->frames.size(); ++k) {
+    const machine::FrameRequest& f = g->frames[k];
+    arch::Stats as;
+    const Image ref = arch::render(*f.volume, f.view, g->options.params, g->options.formats, &as);
+    const Image& img = dsp.images[k];
+    INFO("frame " << k << ": theta " << f.view.thetaDeg << " phi " << f.view.phiDeg);
+    REQUIRE(img.width == ref.width);
+    REQUIRE(img.height == ref.height);
+    for (size_t i = 0; i < img.pixels.size(); ++i) {
+      if (img.pixels[i] == ref.pixels[i]) continue;
+      FAIL("pixel (" << i % img.width << ", " << i / img.width << "): cycle "
+                     << img.pixels[i] * 255 << " arch " << ref.pixels[i] * 255);
+    }
+    const machine::FrameStats& s = dsp.finished[k];
+    CHECK(s.voxelsIn == as.voxelsIn);
+    CHECK(s.voxelsDropped == as.voxelsDropped);
+    CHECK(s.voxelsCropped == as.voxelsCropped);
+    CHECK(s.raysActive == as.raysActive);
+    CHECK(s.samples == as.samples);
+    CHECK(s.samplesLost == as.samplesLost);
+    CHECK(s.samplesShaded == as.samplesShaded);
+    CHECK(s.maxSamplesPerVoxelRay == as.maxSamplesPerVoxelRay);
+  }
+}
+
+TEST_CASE("machine: every frame within the measured bound of golden", "[machine]") {
+  const auto& dsp = dspOf(g->cycle);
+  for (size_t k = 0; k < g->frames.size(); ++k) {
+    const double bound = goldenBound(g->series ? "" : g->volume, g->options.params.mode);
+    if (bound < 0) continue;
+    const machine::FrameRequest& f = g->frames[k];
+    const Image ref = golden::render(*f.volume, golden::Camera{f.view.e, f.view.u, f.view.v},
+                                     g->options.params);
+    const double e = rmse255(dsp.images[k], ref);
+    INFO("frame " << k << ": theta " << f.view.thetaDeg << " phi " << f.view.phiDeg << " RMSE "
+                  << e << " grey levels, bound " << bound);
+    CHECK(e <= bound);
+  }
+}
+
+TEST_CASE("machine: double buffering writes the next volumes while frames render", "[machine]") {
+  const auto& fr = dspOf(g->cycle).finished;
+  for (size_t k = 1; k < fr.size(); ++k) {
+    INFO("frame " << k << ": written " << fr[k].writeStartNs << " .. " << fr[k].writeEndNs
+                  << " ns; frame " << k - 1 << " renders " << fr[k - 1].startNs << " .. "
+                  << fr[k - 1].endNs << " ns");
+    // Written before the frame before it ends, complete before its own frame starts, and
+    // (two buffers) not before the frame two back has begun reading the other buffer.
+    CHECK(fr[k].writeStartNs < fr[k - 1].endNs);
+    CHECK(fr[k].writeEndNs <= fr[k].startNs + 1e-6);
+    CHECK(fr[k].startNs >= fr[k - 1].endNs - 1e-6);
+    if (k >= 2) CHECK(fr[k].writeStartNs >= fr[k - 2].startNs - 1e-6);
+  }
+}
+
+TEST_CASE("machine: cycle equals rtl, register for register", "[machine][rtl]") {
+  if (!g->rtl) return;
+  CHECK(g->warpChecks > 0);
+  CHECK(g->rayChecks > 0);
+  const auto &a = dspOf(g->cycle), &b = dspOf(g->rtl);
+  REQUIRE(a.images.size() == b.images.size());
+  for (size_t k = 0; k < a.images.size(); ++k) {
+    INFO("frame " << k);
+    CHECK(a.images[k].pixels == b.images[k].pixels);
+    CHECK(a.finished[k].sysCycles == b.finished[k].sysCycles);
+    CHECK(a.finished[k].samples == b.finished[k].samples);
+    CHECK(a.finished[k].samplesLost == b.finished[k].samplesLost);
+  }
+}
+
+int sc_main(int argc, char* argv[]) {
+  tb::configureReports();
+  Catch::Session session;
+  Setup setup;
+  using namespace Catch::clara;
+  session.cli(session.cli() | Opt(setup.check, "arch|rtl")["--check"]("what to check (arch)") |
+              Opt(setup.volume, "kind")["--volume"]("spheres, brainsmall, random, box") |
+              Opt(setup.n, "n")["--n"]("phantom size (default 40)") |
+              Opt(setup.series)["--series"]("three different volumes, each at every view") |
+              Opt(setup.mode, "mode")["--mode"]("surface, composite or mip") |
+              Opt(setup.views, "list")["--views"]("paper, quick (default), sweep or T:P,...") |
+              Opt(setup.rayWidth, "C")["--ray-width"]("physical ray-array columns (40)") |
+              Opt(setup.image, "W")["--image"]("image side (default ceil(3n/2))") |
+              Opt(setup.vcd, "file")["--vcd"]("write the machine's waveform"));
+  if (int rc = session.applyCommandLine(argc, argv)) return rc;
+
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  std::vector<std::unique_ptr<machine::Top>> tops;
+  std::unique_ptr<Scoreboard> board;
+  sc_trace_file* tf = nullptr;
+  try {
+    if (setup.check != "arch" && setup.check != "rtl") throw InputError("--check: arch or rtl");
+    if (setup.n < 4 || setup.n > 512) throw InputError("--n must lie in 4..512");
+    if (setup.check == "rtl" && setup.n > 32) throw InputError("--check rtl: --n up to 32");
+    RenderParams& p = setup.options.params;
+    p.mode = setup.mode == "mip" ? Mode::Mip : setup.mode == "composite" ? Mode::Composite : Mode::Surface;
+    if (setup.volume == "brainsmall") {
+      p.threshold = 40;
+      p.tf = TransferFunction{24, 96, 0.2f};
+    }
+    if (setup.image > 0) p.width = p.height = setup.image;
+    setup.options.formats.rayWidth = setup.rayWidth;
+    if (setup.series) {
+      for (const char* kind : {"spheres", "box", "sphere"}) setup.volumes.push_back(makeVolume(kind, setup.n, 1));
+    } else {
+      setup.volumes.push_back(makeVolume(setup.volume, setup.n, 1));
+    }
+    for (const tb::View& v : tb::parseViews(setup.views))
+      for (const Volume& vol : setup.volumes)
+        setup.frames.push_back(machine::FrameRequest{&vol, decomposeView(v.theta, v.phi)});
+    machine::TopOptions o = setup.options;
+    o.record = setup.check == "rtl";
+    tops.push_back(std::make_unique<machine::Top>("cycle", setup.frames, o));
+    setup.cycle = tops.back().get();
+    if (setup.check == "rtl") {
+      o.rtl = true;
+      o.record = false;
+      tops.push_back(std::make_unique<machine::Top>("rtl", setup.frames, o));
+      setup.rtl = tops.back().get();
+      board = std::make_unique<Scoreboard>("scoreboard", *setup.cycle, *setup.rtl);
+    }
+    if (!setup.vcd.empty()) {
+      std::string base = setup.vcd;
+      if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
+      tf = sc_create_vcd_trace_file(base.c_str());
+      tf->set_time_unit(1, SC_NS);
+      for (auto& t : tops) t->traceTo(tf);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "machine_tb: " << e.what() << "\n";
+    return 2;
+  }
+  sc_report_handler::set_actions("/OSCI/SystemC", SC_INFO, SC_DO_NOTHING);
+  // Each machine stops the simulation when its last frame is done; with two, the second
+  // call is expected (and a machine that had not finished fails the first test case).
+  sc_report_handler::set_actions(SC_ID_SIMULATION_STOP_CALLED_TWICE_, SC_DO_NOTHING);
+  g = &setup;
+  const int failed = session.run();
+  if (tf) sc_close_vcd_trace_file(tf);
+  const auto& fr = setup.cycle->dsp.finished;
+  std::cout << "machine_tb: " << fr.size() << " frames (" << setup.volumes.size() << " volumes), check "
+            << setup.check << ", " << sc_time_stamp().to_seconds() * 1e3 << " ms simulated";
+  if (!fr.empty())
+    std::cout << "; frame 0: " << fr[0].sysCycles << " system clocks, " << fr[0].frameTimeMs()
+              << " ms";
+  if (setup.rtl)
+    std::cout << "; " << setup.warpChecks << " warp and " << setup.rayChecks
+              << " ray PE registers compared";
+  std::cout << "\n";
+  return tb::exitStatus(failed);
+}
