@@ -272,7 +272,7 @@ int sc_main(int argc, char* argv[]) {
       std::string base = setup.vcd;
       if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
       tf = sc_create_vcd_trace_file(base.c_str());
-      tf->set_time_unit(1, SC_NS);
+      tf->set_time_unit(1, SC_PS);  // the 38 MHz clock's edges lie on picoseconds
       for (auto& t : tops) t->traceTo(tf);
     }
   } catch (const std::exception& e) {
@@ -280,6 +280,7 @@ int sc_main(int argc, char* argv[]) {
     return 2;
   }
   sc_report_handler::set_actions("/OSCI/SystemC", SC_INFO, SC_DO_NOTHING);
+  sc_report_handler::set_actions("tracing timescale unit set", SC_INFO, SC_DO_NOTHING);
   // Each machine stops the simulation when its last frame is done; with two, the second
   // call is expected (and a machine that had not finished fails the first test case).
   sc_report_handler::set_actions(SC_ID_SIMULATION_STOP_CALLED_TWICE_, SC_DO_NOTHING);

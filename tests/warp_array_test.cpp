@@ -150,3 +150,22 @@ TEST_CASE("warp_array: a whole volume warps column by column", "[warp]") {
     REQUIRE(wc.voxelsIn == cc.voxelsIn);
   }
 }
+
+TEST_CASE("warp_array: stage sources end where the closed form puts each voxel", "[warp]") {
+  // warpStageSources steps a plane's source rows through every stage (the clocked model's
+  // registers); after the last stage it must give warpPlaneMap's rows, for rotations of
+  // either sign and images smaller than the column.
+  for (double deg : {-45.0, -30.0, -7.0, 0.0, 12.0, 33.0, 45.0})
+    for (int height : {12, 30}) {
+      INFO("theta_x " << deg << " height " << height);
+      const FrameSetup fs = warpFrame(deg, {16, 20, 14}, height);
+      std::vector<int> stages, closed(height);
+      for (int z = 0; z < 14; ++z) {
+        warpStageSources(fs, z, stages);
+        WarpCounters c;
+        warpPlaneMap(fs, z, closed.data(), c);
+        REQUIRE(stages.size() == size_t(fs.warpStages + 1) * height);
+        for (int r = 0; r < height; ++r) CHECK(stages[size_t(fs.warpStages) * height + r] == closed[r]);
+      }
+    }
+}

@@ -22,6 +22,7 @@ RunResult run(const std::vector<FrameRequest>& frames, const RunOptions& o) {
   sc_report_handler::set_actions("vr/machine", SC_ERROR, SC_DISPLAY | SC_THROW);
   // "Simulation stopped by user." is the DSP ending the run, not news.
   sc_report_handler::set_actions("/OSCI/SystemC", SC_INFO, SC_DO_NOTHING);
+  sc_report_handler::set_actions("tracing timescale unit set", SC_INFO, SC_DO_NOTHING);
   auto t0 = std::chrono::steady_clock::now();
   auto top = std::make_unique<Top>("top", frames, o);
   sc_trace_file* tf = nullptr;
@@ -29,7 +30,7 @@ RunResult run(const std::vector<FrameRequest>& frames, const RunOptions& o) {
     std::string base = o.vcdPath;
     if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
     tf = sc_create_vcd_trace_file(base.c_str());
-    tf->set_time_unit(1, SC_NS);
+    tf->set_time_unit(1, SC_PS);  // the 38 MHz clock's edges lie on picoseconds
     top->traceTo(tf);
     if (o.rtl) {
       for (auto& pe : top->warp.pes()->pe) pe.traceTo(tf);
