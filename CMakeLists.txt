@@ -119,6 +119,17 @@ add_test(NAME machine_tb_rtl_random COMMAND machine_tb --check rtl --volume rand
 add_test(NAME machine_tb_rtl_spheres COMMAND machine_tb --check rtl --volume spheres --n 20
   --views quick --mode composite --ray-width 12)
 list(APPEND VRSIM_MACHINE_TESTS machine_tb_series machine_tb_rtl_random machine_tb_rtl_spheres)
+# The paper's configuration, a full 256^3 -> 384^2 frame on the 384 x 40 ray array (about 10 s
+# each in Release; the sanitizer build leaves them out: the small frames cover the same code).
+# Measured at the paper's view, RMSE against golden: surface 11.4, composite 7.5, mip 2.2 grey
+# levels, inside the 40^3 bounds the testbench applies.
+if(NOT VRSIM_SANITIZE)
+  foreach(vrsim_mode surface composite mip)
+    add_test(NAME machine_tb_paper_${vrsim_mode}
+      COMMAND machine_tb --volume spheres --n 256 --views paper --mode ${vrsim_mode})
+    list(APPEND VRSIM_MACHINE_TESTS machine_tb_paper_${vrsim_mode})
+  endforeach()
+endif()
 set_tests_properties(${VRSIM_MACHINE_TESTS} PROPERTIES LABELS "systemc;machine")
 
 # Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must

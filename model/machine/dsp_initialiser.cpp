@@ -2,6 +2,8 @@
 #include "model/machine/dsp_initialiser.h"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 namespace vr::machine {
 
@@ -81,6 +83,13 @@ void DspInitialiser::endFrame() {
   s.sysCycles = edges(ctx_.config.sysMHz);
   s.warpCycles = edges(ctx_.config.warpMHz);
   s.rayCycles = edges(ctx_.config.rayMHz);
+  {
+    // The model's messages go through SystemC's report handler (shown at SC_HIGH verbosity).
+    std::ostringstream m;
+    m << "frame " << s.frame << ": " << s.sysCycles << " system clocks, " << s.frameTimeMs()
+      << " ms, " << s.samples << " samples";
+    SC_REPORT_INFO_VERB("vr/machine", m.str().c_str(), SC_HIGH);
+  }
   finished.push_back(s);
   images.push_back(screen_.image(ctx_));
   frame_active.write(false);

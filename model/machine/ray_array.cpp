@@ -296,11 +296,16 @@ void RayArray::exitStage(int& wrote) {
       c.hits.push_back(h);
     }
   } else {
-    for (int y = 0; y < rows_; ++y) {
-      c.va[y] = delayed(e.z + 1, e.x, y);
-      c.vb[y] = delayed(e.z, e.x, y);
-      c.vc[y] = delayed(e.z - 1, e.x, y);
-    }
+    // The three planes of the slot's column, whole rows at a time from the delay lines.
+    auto copyPlane = [&](int z, std::vector<uint8_t>& dst) {
+      if (z < 0 || z >= ctx_.lz)
+        std::fill(dst.begin(), dst.end(), 0);
+      else
+        std::memcpy(dst.data(), &planes_[(size_t(z % ringPlanes_) * ctx_.lx + e.x) * rows_], rows_);
+    };
+    copyPlane(e.z + 1, c.va);
+    copyPlane(e.z, c.vb);
+    copyPlane(e.z - 1, c.vc);
     c.hits = e.hits;
   }
   finishColumn(*p1_, p0_, cur_, wrote);
