@@ -318,8 +318,12 @@ struct CompareArgs {
 // Render many views with two engines; one CSV row a view, a summary on stdout.
 int runCompare(const CompareArgs& a) {
   Engine test = parseEngine(a.engine), ref = parseEngine(a.reference);
-  checkEngineBuilt(test, false);
-  checkEngineBuilt(ref, false);
+  for (Engine e : {test, ref})
+    if (e == Engine::Cycle || e == Engine::Rtl)
+      throw InputError(std::string("compare renders view by view, and the ") + engineName(e) +
+                       " engine elaborates a SystemC model once per process: compare arch, which "
+                       "the cycle engine equals bit for bit (build/machine_tb --views sweep checks "
+                       "it)");
   RenderParams p;
   p.mode = parseMode(a.mode);
   if (a.threshold < 0 || a.threshold > 255) throw InputError("threshold must lie in 0..255");

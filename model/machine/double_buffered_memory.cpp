@@ -51,7 +51,16 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
   const unsigned len = trans.get_data_length();
   const uint8_t* data = trans.get_data_ptr();
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
-  if (trans.get_command() != tlm::TLM_WRITE_COMMAND || trans.get_byte_enable_ptr()) {
+  if (trans.get_byte_enable_ptr()) {
+    trans.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+    return;
+  }
+  if (trans.get_command() == tlm::TLM_READ_COMMAND && addr == kMemCtrlStatus && len == 4) {
+    const uint32_t status = buf_[0].state == State::Free || buf_[1].state == State::Free;
+    std::memcpy(trans.get_data_ptr(), &status, 4);
+    return;
+  }
+  if (trans.get_command() != tlm::TLM_WRITE_COMMAND) {
     trans.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
     return;
   }
@@ -69,10 +78,11 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
     return;
   }
   if (addr == kMemCtrlBegin) {
-    // A buffer neither full nor being read: wait for one (the read side frees it).
-    wait(delay);
-    delay = SC_ZERO_TIME;
-    while (buf_[0].state != State::Free && buf_[1].state != State::Free) wait(freed_);
+    // A buffer neither full nor being read (the host reads CTRL_STATUS first).
+    if (buf_[0].state != State::Free && buf_[1].state != State::Free) {
+      trans.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+      return;
+    }
     write_ = buf_[0].state == State::Free ? 0 : 1;
     Buffer& b = buf_[write_];
     b.state = State::Writing;
@@ -81,7 +91,7 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
     b.vol.voxels.assign(size_t(dims_[0]) * dims_[1] * dims_[2], 0);
     b.written = 0;
     b.sequence = sequence_++;
-    b.writeStartNs = sc_time_stamp().to_seconds() * 1e9;
+    b.writeStartNs = (sc_time_stamp() + delay).to_seconds() * 1e9;
     return;
   }
   if (addr < kMemCtrlDims && write_ >= 0) {
@@ -103,7 +113,8 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
     delay += sc_time(double((len + bytesPerAccess - 1) / bytesPerAccess) * ctx_.config.memNs, SC_NS);
     if (b.written >= total) {
       b.state = State::Full;
-      b.writeEndNs = (sc_time_stamp() + delay).to_seconds() * 1e9;
+      b.readyAt = sc_time_stamp() + delay;
+      b.writeEndNs = b.readyAt.to_seconds() * 1e9;
       write_ = -1;
     }
     return;
@@ -111,16 +122,14 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
   trans.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
 }
 
-bool DoubleBufferedMemory::volumeReady() const {
-  return buf_[0].state == State::Full || buf_[1].state == State::Full;
-}
+bool DoubleBufferedMemory::volumeReady() const { return buf_[0].ready() || buf_[1].ready(); }
 
 std::array<int, 3> DoubleBufferedMemory::beginRead() {
   // The older of the full buffers (both are full when the next volume is already in).
-  if (buf_[0].state == State::Full && buf_[1].state == State::Full)
+  if (buf_[0].ready() && buf_[1].ready())
     read_ = buf_[0].sequence < buf_[1].sequence ? 0 : 1;
   else
-    read_ = buf_[0].state == State::Full ? 0 : 1;
+    read_ = buf_[0].ready() ? 0 : 1;
   buf_[read_].state = State::Reading;
   reading_ = true;
   pass_ = order_ = z_ = 0;

@@ -11,8 +11,11 @@
 //   0x1000_0000      CTRL_DIMS: three 32-bit words NX, NY, NZ
 //   0x1000_0010      CTRL_SWAP: the view's swap, bits 2a..2a+1 the world axis of limited
 //                    axis a, bit 6 + a its flip
-//   0x1000_0020      CTRL_BEGIN: any write starts a volume; it waits (in b_transport) until
-//                    a buffer is free
+//   0x1000_0020      CTRL_BEGIN: any write starts a volume in a free buffer (an error
+//                    response when there is none)
+//   0x1000_0030      CTRL_STATUS: read one 32-bit word, bit 0 set when a buffer is free
+// bufferFreed() is the memory's interrupt line: notified when a buffer becomes free. No
+// transaction waits, so the host can be an SC_METHOD (no coroutine stacks).
 // The volume is complete, and its buffer full, when its last voxel has been written.
 #pragma once
 
@@ -30,7 +33,7 @@
 namespace vr::machine {
 
 constexpr uint64_t kMemData = 0x00000000, kMemCtrlDims = 0x10000000, kMemCtrlSwap = 0x10000010,
-                   kMemCtrlBegin = 0x10000020;
+                   kMemCtrlBegin = 0x10000020, kMemCtrlStatus = 0x10000030;
 
 uint32_t packSwap(const CoordinateSwap& s);
 CoordinateSwap unpackSwap(uint32_t w);
@@ -58,6 +61,7 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   int accessesPerColumn(int ly) const;
   int cyclesPerColumn(int ly) const;
   bool reading() const { return reading_; }
+  const sc_core::sc_event& bufferFreed() const { return freed_; }
   uint64_t stallCycles = 0;
 
  private:
@@ -67,6 +71,8 @@ class DoubleBufferedMemory : public sc_core::sc_module {
     LimitedVolume vol;
     uint64_t written = 0;
     uint64_t sequence = 0;  // volumes are read in the order they were written
+    sc_core::sc_time readyAt;  // Full from when the last write's delay has passed
+    bool ready() const { return state == State::Full && sc_core::sc_time_stamp() >= readyAt; }
     double writeStartNs = 0, writeEndNs = 0;
   };
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
