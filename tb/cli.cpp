@@ -2,6 +2,8 @@
 // outputs are written whole or not at all.
 #include "tb/cli.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -14,7 +16,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-#include <unistd.h>
 
 #include "model/machine_config.h"
 #include "model/view.h"
@@ -448,17 +449,21 @@ int runCli(int argc, char** argv) {
       ->capture_default_str();
   render->add_option("--mem-ns", ra.machine.memNs, "Machine: memory access time, ns")
       ->capture_default_str();
-  render->add_option("--fifo-depth", ra.machine.fifoDepth,
-                     "Machine: depth of each clock-crossing FIFO, columns")
+  render
+      ->add_option("--fifo-depth", ra.machine.fifoDepth,
+                   "Machine: depth of each clock-crossing FIFO, columns")
       ->capture_default_str();
-  render->add_option("--shade-pipelines", ra.machine.shadePipelines,
-                     "Machine: rendering pipelines (one sample a system clock each)")
+  render
+      ->add_option("--shade-pipelines", ra.machine.shadePipelines,
+                   "Machine: rendering pipelines (one sample a system clock each)")
       ->capture_default_str();
-  render->add_option("--shade-latency", ra.machine.shadeLatency,
-                     "Machine: rendering pipeline latency, system clocks")
+  render
+      ->add_option("--shade-latency", ra.machine.shadeLatency,
+                   "Machine: rendering pipeline latency, system clocks")
       ->capture_default_str();
-  render->add_option("--dsp-cycles-per-value", ra.machine.dspCyclesPerValue,
-                     "Machine: DSP system clocks per start value it computes")
+  render
+      ->add_option("--dsp-cycles-per-value", ra.machine.dspCyclesPerValue,
+                   "Machine: DSP system clocks per start value it computes")
       ->capture_default_str();
   render->add_flag("--progress", ra.progress, "Print a progress line (default: on a terminal)");
   render->add_flag("--quiet", ra.quiet, "No progress line");

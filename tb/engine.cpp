@@ -1,12 +1,12 @@
 // Engine dispatch.
 #include "tb/engine.h"
 
+#include <algorithm>
+
 #include "model/arch.h"
 #include "model/machine/machine.h"
 #include "stimuli/errors.h"
 #include "tb/golden/golden.h"
-
-#include <algorithm>
 
 namespace vr {
 
@@ -61,16 +61,12 @@ json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
   j["dsp_cycles"] = f.dspCycles;
   j["mem_cycles_per_column"] = f.memCyclesPerColumn;
   j["columns_read"] = f.columnsRead;
-  j["stalls"] = {{"mem_fifo_full_cycles", f.memStallCycles},
-                 {"warp_starved_cycles", f.warpStarved},
-                 {"warp_backpressure_cycles", f.warpBackpressure},
-                 {"ray_starved_cycles", f.rayStarved},
-                 {"ray_backpressure_cycles", f.rayBackpressure},
-                 {"ray_load_cycles", f.rayLoadCycles},
-                 {"ray_drain_cycles", f.rayDrainCycles},
-                 {"ray_idle_cycles", f.rayIdleCycles},
-                 {"shade_busy_cycles", f.shadeBusyCycles},
-                 {"shade_idle_cycles", f.shadeIdleCycles}};
+  j["stalls"] = {
+      {"mem_fifo_full_cycles", f.memStallCycles},       {"warp_starved_cycles", f.warpStarved},
+      {"warp_backpressure_cycles", f.warpBackpressure}, {"ray_starved_cycles", f.rayStarved},
+      {"ray_backpressure_cycles", f.rayBackpressure},   {"ray_load_cycles", f.rayLoadCycles},
+      {"ray_drain_cycles", f.rayDrainCycles},           {"ray_idle_cycles", f.rayIdleCycles},
+      {"shade_busy_cycles", f.shadeBusyCycles},         {"shade_idle_cycles", f.shadeIdleCycles}};
   j["fifo_max"] = {{"mem_to_warp", f.fifoMaxMemWarp},
                    {"warp_to_ray", f.fifoMaxWarpRay},
                    {"ray_to_shade", f.fifoMaxRayShade}};

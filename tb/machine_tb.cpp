@@ -110,7 +110,8 @@ class Scoreboard : public sc_module {
 
 Volume makeVolume(const std::string& kind, int n, unsigned seed) {
   if (kind == "random") return tb::randomNonCubicVolume(n, seed);
-  if (kind == "brainsmall") return readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den");
+  if (kind == "brainsmall")
+    return readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den");
   return makePhantom(kind, {n, n, n}, PhantomOptions{});
 }
 
@@ -118,9 +119,12 @@ Volume makeVolume(const std::string& kind, int n, unsigned seed) {
 // (tests/arch_accuracy_test.cpp, docs/architecture.md "Accuracy"), plus 5%: cycle equals
 // arch, so it is the cycle engine's bound too.
 double goldenBound(const std::string& volume, Mode m) {
-  if (volume == "spheres") return (m == Mode::Surface ? 19.36 : m == Mode::Composite ? 9.49 : 7.76) * 1.05;
-  if (volume == "brainsmall") return (m == Mode::Surface ? 22.27 : m == Mode::Composite ? 5.10 : 2.69) * 1.05;
-  if (volume == "box") return (m == Mode::Surface ? 20.54 : m == Mode::Composite ? 8.75 : 9.33) * 1.05;
+  if (volume == "spheres")
+    return (m == Mode::Surface ? 19.36 : m == Mode::Composite ? 9.49 : 7.76) * 1.05;
+  if (volume == "brainsmall")
+    return (m == Mode::Surface ? 22.27 : m == Mode::Composite ? 5.10 : 2.69) * 1.05;
+  if (volume == "box")
+    return (m == Mode::Surface ? 20.54 : m == Mode::Composite ? 8.75 : 9.33) * 1.05;
   return -1;  // random data: no measured bound
 }
 
@@ -157,8 +161,8 @@ TEST_CASE("machine: every frame equals arch, bit for bit", "[machine]") {
     REQUIRE(img.height == ref.height);
     for (size_t i = 0; i < img.pixels.size(); ++i) {
       if (img.pixels[i] == ref.pixels[i]) continue;
-      FAIL("pixel (" << i % img.width << ", " << i / img.width << "): cycle "
-                     << img.pixels[i] * 255 << " arch " << ref.pixels[i] * 255);
+      FAIL("pixel (" << i % img.width << ", " << i / img.width << "): cycle " << img.pixels[i] * 255
+                     << " arch " << ref.pixels[i] * 255);
     }
     const machine::FrameStats& s = dsp.finished[k];
     CHECK(s.voxelsIn == as.voxelsIn);
@@ -178,11 +182,11 @@ TEST_CASE("machine: every frame within the measured bound of golden", "[machine]
     const double bound = goldenBound(g->series ? "" : g->volume, g->options.params.mode);
     if (bound < 0) continue;
     const machine::FrameRequest& f = g->frames[k];
-    const Image ref = golden::render(*f.volume, golden::Camera{f.view.e, f.view.u, f.view.v},
-                                     g->options.params);
+    const Image ref =
+        golden::render(*f.volume, golden::Camera{f.view.e, f.view.u, f.view.v}, g->options.params);
     const double e = rmse255(dsp.images[k], ref);
-    INFO("frame " << k << ": theta " << f.view.thetaDeg << " phi " << f.view.phiDeg << " RMSE "
-                  << e << " grey levels, bound " << bound);
+    INFO("frame " << k << ": theta " << f.view.thetaDeg << " phi " << f.view.phiDeg << " RMSE " << e
+                  << " grey levels, bound " << bound);
     CHECK(e <= bound);
   }
 }
@@ -242,7 +246,9 @@ int sc_main(int argc, char* argv[]) {
     if (setup.n < 4 || setup.n > 512) throw InputError("--n must lie in 4..512");
     if (setup.check == "rtl" && setup.n > 32) throw InputError("--check rtl: --n up to 32");
     RenderParams& p = setup.options.params;
-    p.mode = setup.mode == "mip" ? Mode::Mip : setup.mode == "composite" ? Mode::Composite : Mode::Surface;
+    p.mode = setup.mode == "mip"         ? Mode::Mip
+             : setup.mode == "composite" ? Mode::Composite
+                                         : Mode::Surface;
     if (setup.volume == "brainsmall") {
       p.threshold = 40;
       p.tf = TransferFunction{24, 96, 0.2f};
@@ -250,7 +256,8 @@ int sc_main(int argc, char* argv[]) {
     if (setup.image > 0) p.width = p.height = setup.image;
     setup.options.formats.rayWidth = setup.rayWidth;
     if (setup.series) {
-      for (const char* kind : {"spheres", "box", "sphere"}) setup.volumes.push_back(makeVolume(kind, setup.n, 1));
+      for (const char* kind : {"spheres", "box", "sphere"})
+        setup.volumes.push_back(makeVolume(kind, setup.n, 1));
     } else {
       setup.volumes.push_back(makeVolume(setup.volume, setup.n, 1));
     }
@@ -288,8 +295,9 @@ int sc_main(int argc, char* argv[]) {
   const int failed = session.run();
   if (tf) sc_close_vcd_trace_file(tf);
   const auto& fr = setup.cycle->dsp.finished;
-  std::cout << "machine_tb: " << fr.size() << " frames (" << setup.volumes.size() << " volumes), check "
-            << setup.check << ", " << sc_time_stamp().to_seconds() * 1e3 << " ms simulated";
+  std::cout << "machine_tb: " << fr.size() << " frames (" << setup.volumes.size()
+            << " volumes), check " << setup.check << ", " << sc_time_stamp().to_seconds() * 1e3
+            << " ms simulated";
   if (!fr.empty())
     std::cout << "; frame 0: " << fr[0].sysCycles << " system clocks, " << fr[0].frameTimeMs()
               << " ms";

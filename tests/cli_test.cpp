@@ -146,8 +146,8 @@ TEST_CASE("cli: cycle and rtl render what arch renders, with the machine's timin
   REQUIRE(vrsim(args + "--engine arch --out " + d + "/arch.png", t.path).status == 0);
   for (const char* e : {"cycle", "rtl"}) {
     INFO(e);
-    Run r = vrsim(args + "--engine " + e + " --out " + d + "/" + e + ".png --stats " + d + "/" +
-                      e + ".json --vcd " + d + "/" + e + ".vcd",
+    Run r = vrsim(args + "--engine " + e + " --out " + d + "/" + e + ".png --stats " + d + "/" + e +
+                      ".json --vcd " + d + "/" + e + ".vcd",
                   t.path);
     REQUIRE(r.status == 0);
     CHECK(r.err.empty());  // no banner, no progress line off a terminal
@@ -167,9 +167,11 @@ TEST_CASE("cli: cycle and rtl render what arch renders, with the machine's timin
 TEST_CASE("cli: a series of volumes renders frame by frame through the double buffer", "[cli]") {
   TempDir t;
   const std::string d = t.path.string();
-  Run r = vrsim("render --volume phantom:spheres:16 --volume phantom:box:16 --theta 30 --phi 60 "
-                "--engine cycle --out " + d + "/f.png --stats " + d + "/f.json",
-                t.path);
+  Run r = vrsim(
+      "render --volume phantom:spheres:16 --volume phantom:box:16 --theta 30 --phi 60 "
+      "--engine cycle --out " +
+          d + "/f.png --stats " + d + "/f.json",
+      t.path);
   REQUIRE(r.status == 0);
   CHECK(fs::exists(d + "/f_0.png"));
   CHECK(fs::exists(d + "/f_1.png"));
@@ -181,10 +183,12 @@ TEST_CASE("cli: a series of volumes renders frame by frame through the double bu
 TEST_CASE("cli: bad machine input is one line, exit 2, no file", "[cli]") {
   TempDir t;
   const std::string d = t.path.string();
-  for (const char* bad : {"--engine cycle --sys-mhz 0", "--engine cycle --fifo-depth 1",
-                          "--engine cycle --mem-word-bits 12", "--engine cycle --shade-pipelines 0",
-                          "--engine golden --vcd x.vcd", "--engine rtl --image-size 8 --volume-size"}) {
-    std::string cmd = std::string("render --volume phantom:spheres:16 --out ") + d + "/x.png " + bad;
+  for (const char* bad :
+       {"--engine cycle --sys-mhz 0", "--engine cycle --fifo-depth 1",
+        "--engine cycle --mem-word-bits 12", "--engine cycle --shade-pipelines 0",
+        "--engine golden --vcd x.vcd", "--engine rtl --image-size 8 --volume-size"}) {
+    std::string cmd =
+        std::string("render --volume phantom:spheres:16 --out ") + d + "/x.png " + bad;
     if (std::string(bad).find("--volume-size") != std::string::npos)
       cmd = "render --volume phantom:spheres:80 --engine rtl --out " + d + "/x.png";
     INFO(cmd);

@@ -7,7 +7,6 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-
 using namespace vr;
 
 TEST_CASE("shading: the window's density equals the warped volume's", "[shading]") {

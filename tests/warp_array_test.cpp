@@ -165,7 +165,8 @@ TEST_CASE("warp_array: stage sources end where the closed form puts each voxel",
         WarpCounters c;
         warpPlaneMap(fs, z, closed.data(), c);
         REQUIRE(stages.size() == size_t(fs.warpStages + 1) * height);
-        for (int r = 0; r < height; ++r) CHECK(stages[size_t(fs.warpStages) * height + r] == closed[r]);
+        for (int r = 0; r < height; ++r)
+          CHECK(stages[size_t(fs.warpStages) * height + r] == closed[r]);
       }
     }
 }

@@ -12,7 +12,8 @@ using namespace sc_core;
 
 uint32_t packSwap(const CoordinateSwap& s) {
   uint32_t w = 0;
-  for (int a = 0; a < 3; ++a) w |= uint32_t(s.worldAxis[a]) << (2 * a) | uint32_t(s.flip[a]) << (6 + a);
+  for (int a = 0; a < 3; ++a)
+    w |= uint32_t(s.worldAxis[a]) << (2 * a) | uint32_t(s.flip[a]) << (6 + a);
   return w;
 }
 
@@ -110,7 +111,8 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
     }
     b.written += len;
     const int64_t bytesPerAccess = int64_t(ctx_.config.memLines) * ctx_.config.memWordBits / 8;
-    delay += sc_time(double((len + bytesPerAccess - 1) / bytesPerAccess) * ctx_.config.memNs, SC_NS);
+    delay +=
+        sc_time(double((len + bytesPerAccess - 1) / bytesPerAccess) * ctx_.config.memNs, SC_NS);
     if (b.written >= total) {
       b.state = State::Full;
       b.readyAt = sc_time_stamp() + delay;

@@ -19,11 +19,12 @@
 // The volume is complete, and its buffer full, when its last voxel has been written.
 #pragma once
 
+#include <tlm_utils/simple_target_socket.h>
+
 #include <array>
 #include <cstdint>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 #include <vector>
 
 #include "model/machine/frame_context.h"
@@ -40,9 +41,9 @@ CoordinateSwap unpackSwap(uint32_t w);
 
 class DoubleBufferedMemory : public sc_core::sc_module {
  public:
-  sc_core::sc_in<bool> clk;                    // system clock (read side)
-  sc_core::sc_in<bool> go;                     // the DSP's set-up is loaded: read columns
-  sc_core::sc_fifo_out<ColumnRef> columns;     // to the warp array
+  sc_core::sc_in<bool> clk;                 // system clock (read side)
+  sc_core::sc_in<bool> go;                  // the DSP's set-up is loaded: read columns
+  sc_core::sc_fifo_out<ColumnRef> columns;  // to the warp array
   tlm_utils::simple_target_socket<DoubleBufferedMemory> host;
 
   SC_HAS_PROCESS(DoubleBufferedMemory);
@@ -70,7 +71,7 @@ class DoubleBufferedMemory : public sc_core::sc_module {
     State state = State::Free;
     LimitedVolume vol;
     uint64_t written = 0;
-    uint64_t sequence = 0;  // volumes are read in the order they were written
+    uint64_t sequence = 0;     // volumes are read in the order they were written
     sc_core::sc_time readyAt;  // Full from when the last write's delay has passed
     bool ready() const { return state == State::Full && sc_core::sc_time_stamp() >= readyAt; }
     double writeStartNs = 0, writeEndNs = 0;

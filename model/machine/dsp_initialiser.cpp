@@ -61,8 +61,8 @@ void DspInitialiser::beginFrame() {
   ctx_.stats.memCyclesPerColumn = uint64_t(memory_.cyclesPerColumn(ctx_.ly));
   screen_.reset(ctx_);
   // The warp rows' start values and increment, and the first pass's rays.
-  const uint64_t values = uint64_t(ctx_.ly) + 1 +
-                          uint64_t(ctx_.height) * (ctx_.passLast(0) - ctx_.passFirst(0) + 1);
+  const uint64_t values =
+      uint64_t(ctx_.ly) + 1 + uint64_t(ctx_.height) * (ctx_.passLast(0) - ctx_.passFirst(0) + 1);
   countdown_ = values * uint64_t(ctx_.config.dspCyclesPerValue);
   ctx_.stats.dspCycles = countdown_;
   passesReady_ = 0;

@@ -19,10 +19,10 @@ namespace vr::machine {
 
 class DspInitialiser : public sc_core::sc_module {
  public:
-  sc_core::sc_in<bool> clk;  // system clock
-  sc_core::sc_in<int> frame_done;        // the screen buffer: last frame finished
+  sc_core::sc_in<bool> clk;        // system clock
+  sc_core::sc_in<int> frame_done;  // the screen buffer: last frame finished
   sc_core::sc_out<bool> frame_active;
-  sc_core::sc_out<bool> setup_ready;     // warp rows and the first pass's rays are loaded
+  sc_core::sc_out<bool> setup_ready;  // warp rows and the first pass's rays are loaded
   sc_core::sc_out<int> passes_ready;
   sc_core::sc_out<int> frame_index;
 

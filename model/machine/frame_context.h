@@ -29,15 +29,15 @@ struct FrameStats {
   int frame = 0;
   double startNs = 0, endNs = 0;
   uint64_t sysCycles = 0, warpCycles = 0, rayCycles = 0;
-  uint64_t dspCycles = 0;            // the DSP's set-up before the first pass
-  uint64_t memCyclesPerColumn = 0;   // system clocks a column read takes
-  uint64_t columnsRead = 0;          // every pass re-reads the volume
-  uint64_t memStallCycles = 0;       // a column read waiting for room in the warp FIFO
+  uint64_t dspCycles = 0;           // the DSP's set-up before the first pass
+  uint64_t memCyclesPerColumn = 0;  // system clocks a column read takes
+  uint64_t columnsRead = 0;         // every pass re-reads the volume
+  uint64_t memStallCycles = 0;      // a column read waiting for room in the warp FIFO
   uint64_t warpStarved = 0, warpBackpressure = 0;  // bubbles entered: no column / no credit
   uint64_t rayStarved = 0, rayBackpressure = 0;    // bubbles in the stream: same reasons
   uint64_t rayLoadCycles = 0, rayDrainCycles = 0, rayIdleCycles = 0;
   uint64_t shadeIdleCycles = 0, shadeBusyCycles = 0;
-  uint64_t jobs = 0;                 // samples issued to the rendering pipelines
+  uint64_t jobs = 0;  // samples issued to the rendering pipelines
   int fifoMaxMemWarp = 0, fifoMaxWarpRay = 0, fifoMaxRayShade = 0;
   // The arch engine's counters, which this frame must reproduce.
   uint64_t voxelsIn = 0, voxelsDropped = 0, voxelsCropped = 0;

@@ -9,8 +9,8 @@ namespace vr::machine {
 
 using namespace sc_core;
 
-RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArray& warp,
-                   bool rtl, int rows, int cols, const ResolvedFormats& fmt, bool record)
+RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArray& warp, bool rtl,
+                   int rows, int cols, const ResolvedFormats& fmt, bool record)
     : sc_module(name),
       clk("clk"),
       setup_ready("setup_ready"),

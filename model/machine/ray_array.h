@@ -34,15 +34,15 @@ class RayArray : public sc_core::sc_module {
   sc_core::sc_in<bool> clk;  // ray clock
   sc_core::sc_in<bool> setup_ready;
   sc_core::sc_in<int> passes_ready;
-  sc_core::sc_fifo_in<ColumnRef> in;  // rotated columns from the warp array
+  sc_core::sc_fifo_in<ColumnRef> in;   // rotated columns from the warp array
   sc_core::sc_fifo_out<BatchRef> out;  // shading jobs
   sc_core::sc_out<int> frame_done;     // the last frame whose every pass has left the array
   sc_core::sc_out<int> passes_done;    // passes finished in this frame
 
   SC_HAS_PROCESS(RayArray);
   // record: keep what regsAt needs (the comparison with rtl, waveforms; small arrays).
-  RayArray(const sc_core::sc_module_name& name, FrameContext& ctx, const WarpArray& warp,
-           bool rtl, int rows, int cols, const ResolvedFormats& fmt, bool record);
+  RayArray(const sc_core::sc_module_name& name, FrameContext& ctx, const WarpArray& warp, bool rtl,
+           int rows, int cols, const ResolvedFormats& fmt, bool record);
 
   int rows() const { return rows_; }
   int cols() const { return cols_; }

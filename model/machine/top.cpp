@@ -1,8 +1,9 @@
 // The machine's construction and binding.
 #include "model/machine/top.h"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 #include "stimuli/errors.h"
 
@@ -44,8 +45,7 @@ static FrameContext contextFor(const TopOptions& o) {
   return ctx;
 }
 
-Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames,
-         const TopOptions& o)
+Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, const TopOptions& o)
     : sc_module(name),
       options(o),
       sizes(checkFrames(frames, o)),

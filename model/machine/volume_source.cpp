@@ -15,8 +15,8 @@ VolumeSource::VolumeSource(const sc_module_name& name, const std::vector<FrameRe
   SC_METHOD(step);
 }
 
-bool VolumeSource::transport(tlm::tlm_command cmd, uint64_t address, uint8_t* data,
-                             unsigned length, sc_time& delay) {
+bool VolumeSource::transport(tlm::tlm_command cmd, uint64_t address, uint8_t* data, unsigned length,
+                             sc_time& delay) {
   tlm::tlm_generic_payload trans;
   trans.set_command(cmd);
   trans.set_address(address);
@@ -29,7 +29,8 @@ bool VolumeSource::transport(tlm::tlm_command cmd, uint64_t address, uint8_t* da
   socket->b_transport(trans, delay);
   ++transactions;
   if (trans.is_response_error()) {
-    SC_REPORT_ERROR("vr/machine", ("memory refused a transaction: " + trans.get_response_string()).c_str());
+    SC_REPORT_ERROR("vr/machine",
+                    ("memory refused a transaction: " + trans.get_response_string()).c_str());
     return false;
   }
   return true;
@@ -51,9 +52,12 @@ void VolumeSource::step() {
     }
     uint32_t dims[3] = {uint32_t(v.nx), uint32_t(v.ny), uint32_t(v.nz)};
     uint32_t swap = packSwap(frames_[frame_].view.swap), begin = 1;
-    if (!transport(tlm::TLM_WRITE_COMMAND, kMemCtrlDims, reinterpret_cast<uint8_t*>(dims), 12, delay) ||
-        !transport(tlm::TLM_WRITE_COMMAND, kMemCtrlSwap, reinterpret_cast<uint8_t*>(&swap), 4, delay) ||
-        !transport(tlm::TLM_WRITE_COMMAND, kMemCtrlBegin, reinterpret_cast<uint8_t*>(&begin), 4, delay))
+    if (!transport(tlm::TLM_WRITE_COMMAND, kMemCtrlDims, reinterpret_cast<uint8_t*>(dims), 12,
+                   delay) ||
+        !transport(tlm::TLM_WRITE_COMMAND, kMemCtrlSwap, reinterpret_cast<uint8_t*>(&swap), 4,
+                   delay) ||
+        !transport(tlm::TLM_WRITE_COMMAND, kMemCtrlBegin, reinterpret_cast<uint8_t*>(&begin), 4,
+                   delay))
       return;
     writing_ = true;
     offset_ = 0;

@@ -6,9 +6,10 @@
 // SC_METHOD with next_trigger, not a thread: no transaction waits.
 #pragma once
 
+#include <tlm_utils/simple_initiator_socket.h>
+
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
 #include <vector>
 
 #include "model/machine/frame_context.h"
