@@ -12,7 +12,10 @@
 //
 //   machine_tb [--check arch|rtl] [--volume spheres|brainsmall|random|box] [--n N]
 //              [--series] [--mode surface|composite|mip] [--views LIST] [--ray-width C]
-//              [--image W] [--vcd FILE] [Catch2 options]
+//              [--image W] [--vcd FILE] [machine parameters, as vrsim render's]
+//              [Catch2 options]
+// The images must not depend on the machine's timing: the stress runs starve and back-pressure
+// every FIFO (one rendering pipeline, FIFOs of 2, a slow warp clock, slow memory).
 #define CATCH_CONFIG_RUNNER
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -234,7 +237,16 @@ int sc_main(int argc, char* argv[]) {
               Opt(setup.views, "list")["--views"]("paper, quick (default), sweep or T:P,...") |
               Opt(setup.rayWidth, "C")["--ray-width"]("physical ray-array columns (40)") |
               Opt(setup.image, "W")["--image"]("image side (default ceil(3n/2))") |
-              Opt(setup.vcd, "file")["--vcd"]("write the machine's waveform"));
+              Opt(setup.vcd, "file")["--vcd"]("write the machine's waveform") |
+              Opt(setup.options.config.sysMHz, "MHz")["--sys-mhz"]("system clock (20)") |
+              Opt(setup.options.config.warpMHz, "MHz")["--warp-mhz"]("warp clock (38)") |
+              Opt(setup.options.config.rayMHz, "MHz")["--ray-mhz"]("ray clock (25)") |
+              Opt(setup.options.config.memNs, "ns")["--mem-ns"]("memory access time (10)") |
+              Opt(setup.options.config.memWordBits, "bits")["--mem-word-bits"]("memory word (128)") |
+              Opt(setup.options.config.fifoDepth, "D")["--fifo-depth"]("FIFO depth (16)") |
+              Opt(setup.options.config.shadePipelines, "P")["--shade-pipelines"]("pipelines (48)") |
+              Opt(setup.options.config.shadeLatency, "L")["--shade-latency"]("latency (6)") |
+              Opt(setup.options.config.dspCyclesPerValue, "c")["--dsp-cycles-per-value"]("(1)"));
   if (int rc = session.applyCommandLine(argc, argv)) return rc;
 
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
@@ -300,7 +312,10 @@ int sc_main(int argc, char* argv[]) {
             << " ms simulated";
   if (!fr.empty())
     std::cout << "; frame 0: " << fr[0].sysCycles << " system clocks, " << fr[0].frameTimeMs()
-              << " ms";
+              << " ms, stalls: memory " << fr[0].memStallCycles << ", warp starved "
+              << fr[0].warpStarved << " back-pressured " << fr[0].warpBackpressure
+              << ", ray starved " << fr[0].rayStarved << " back-pressured "
+              << fr[0].rayBackpressure;
   if (setup.rtl)
     std::cout << "; " << setup.warpChecks << " warp and " << setup.rayChecks
               << " ray PE registers compared";

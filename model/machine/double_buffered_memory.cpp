@@ -164,7 +164,7 @@ void DoubleBufferedMemory::readClock() {
   if (remaining_ == 0) remaining_ = cyclesPerColumn_;
   if (--remaining_ > 0) return;
   if (columns->num_free() == 0) {
-    ++stallCycles;
+    ++ctx_.stats.memStallCycles;
     remaining_ = 1;  // the column waits in the read register
     return;
   }

@@ -63,7 +63,6 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   int cyclesPerColumn(int ly) const;
   bool reading() const { return reading_; }
   const sc_core::sc_event& bufferFreed() const { return freed_; }
-  uint64_t stallCycles = 0;
 
  private:
   enum class State { Free, Writing, Full, Reading };
