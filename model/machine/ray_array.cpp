@@ -174,15 +174,20 @@ void RayArray::emit(int k) {
     }
     return;
   }
+  // Row by row, the highest PE first: sort by key row * cols + (cols - 1 - x), which is
+  // 2 row cols + cols - 1 - id for id = row cols + x (plain integers, no divisions).
   bucket_.clear();
-  for (int id = head_[k]; id >= 0; id = next_[id]) bucket_.push_back(id);
+  for (int id = head_[k]; id >= 0; id = next_[id]) {
+    const int row = id / cols_;
+    bucket_.push_back(2 * row * cols_ + cols_ - 1 - id);
+  }
   head_[k] = -1;
   if (bucket_.empty()) return;
-  // Row by row, the highest PE first.
-  std::sort(bucket_.begin(), bucket_.end(), [&](int a, int b) {
-    const int ra = a / cols_, rb = b / cols_;
-    return ra != rb ? ra < rb : a > b;
-  });
+  std::sort(bucket_.begin(), bucket_.end());
+  for (int& key : bucket_) {
+    const int row = key / cols_;
+    key = 2 * row * cols_ + cols_ - 1 - key;  // back to the id (the map is its own inverse)
+  }
   const int F = ctx_.fs.fmt.rayFracBits;
   RayPeCounters counters;
   size_t i = 0;
