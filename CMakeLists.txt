@@ -152,6 +152,14 @@ foreach(vrsim_array warp ray)
       --trace all [spheres])
   set_tests_properties(${vrsim_array}_array_rtl_vcd PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# The machine's waveform through vrsim (the cycle engine), checked the same way.
+set(vrsim_vcd ${CMAKE_BINARY_DIR}/waveforms/machine16.vcd)
+add_test(NAME machine_vcd
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tb/check_vcd.sh ${vrsim_vcd}
+    ${CMAKE_SOURCE_DIR}/docs/waveforms/machine.gtkw
+    $<TARGET_FILE:vrsim> render --engine cycle --volume phantom:spheres:16 --theta 45 --phi 45
+    --ray-width 8 --out ${CMAKE_BINARY_DIR}/waveforms/machine16.png --vcd ${vrsim_vcd})
+set_tests_properties(machine_vcd PROPERTIES SKIP_RETURN_CODE 77 LABELS "systemc;machine")
 # Under -DVRSIM_SANITIZE=ON these pass with LeakSanitizer on (detect_leaks=1, as
 # scripts/run_tests.sh runs them): the models use SC_METHODs only, so SystemC never switches
 # coroutine stacks, and what it allocates stays reachable; no ASAN_OPTIONS are needed.
