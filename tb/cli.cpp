@@ -111,7 +111,7 @@ Volume loadVolume(const std::string& spec, const ReadOptions& opts) {
 
 struct RenderArgs {
   std::vector<std::string> volumes;
-  std::string out, engine = "cycle", mode = "surface", stats, vcd;
+  std::string out, engine = "cycle", mode = "surface", stats, vcd, trace;
   double theta = 0, phi = 0;
   int threshold = 128, imageSize = 0, repeat = 1, threads = 0;
   std::vector<int> dims;
@@ -205,6 +205,7 @@ int runRender(const RenderArgs& a) {
   SeriesOptions so;
   so.machine = a.machine;
   so.vcdPath = a.vcd;
+  so.traceSpec = a.trace;
   so.progress = !a.quiet && (a.progress || isatty(2));
   if (clocked) {
     for (int r = 0; r < a.repeat; ++r)
@@ -395,6 +396,9 @@ int runCli(int argc, char** argv) {
   render->add_option("--image-size", ra.imageSize, "Image side in pixels (default ceil(3n/2))");
   render->add_option("--stats", ra.stats, "Write run statistics as JSON to this file");
   render->add_option("--vcd", ra.vcd, "Dump a VCD waveform (cycle and rtl engines)");
+  render->add_option("--trace", ra.trace,
+                     "rtl: which PEs the VCD holds: all, warp, ray, warp.pe_S_R, ray.pe_X_Y, "
+                     "warp.stage_S, warp.row_R, ray.col_X, ray.row_Y (comma-separated)");
   render->add_option("--repeat", ra.repeat, "Render the frame K times (adds render_wall_s)");
   render->add_option("--dims", ra.dims, "Dimensions NX,NY,NZ of a .raw volume")->delimiter(',');
   render->add_option("--type", ra.type, "Voxel type of a .raw volume: u8 | u16")

@@ -2,11 +2,14 @@
 #include "tb/engine.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <memory>
 
 #include "model/arch.h"
 #include "model/machine/machine.h"
 #include "stimuli/errors.h"
 #include "tb/golden/golden.h"
+#include "tb/trace.h"
 
 namespace vr {
 
@@ -98,8 +101,39 @@ std::vector<Image> renderMachine(Engine e, const std::vector<const Volume*>& vol
   ro.params = p;
   ro.formats = formats;
   ro.config = o.machine;
-  ro.vcdPath = o.vcdPath;
-  machine::RunResult r = machine::run(frames, ro);
+  // The waveform: the machine's signals, and with rtl the PEs the trace spec selects.
+  std::unique_ptr<tb::Tracer> tracer;
+  if (!o.vcdPath.empty()) {
+    tracer = std::make_unique<tb::Tracer>(o.vcdPath, o.traceSpec,
+                                          std::vector<std::string>{"warp", "ray"});
+    if (e == Engine::Cycle && !o.traceSpec.empty() && o.traceSpec != "all" && o.traceSpec != "none")
+      throw InputError(
+          "--trace selects PEs, and the cycle engine has no PE modules: use "
+          "--engine rtl (the cycle engine's waveform holds the machine's signals)");
+    ro.onElaborated = [&](machine::Top& top) {
+      if (e == Engine::Rtl) {
+        // Check the spec against both arrays before the first add creates the file.
+        tracer->spec().validate("warp", "stage", top.warp.stages(), "row", top.warp.rows());
+        tracer->spec().validate("ray", "col", top.rays.cols(), "row", top.rays.rows());
+        tracer->add(*top.warp.pes(), "warp");
+        tracer->add(*top.rays.pes(), "ray");
+      }
+      top.traceTo(tracer->file());
+    };
+  } else if (!o.traceSpec.empty()) {
+    throw InputError("--trace needs --vcd FILE");
+  }
+  machine::RunResult r;
+  try {
+    r = machine::run(frames, ro);
+  } catch (...) {
+    // No half-written waveform: a failed run leaves no VCD behind.
+    const std::string path = tracer ? tracer->path() : "";
+    tracer.reset();
+    if (!path.empty()) std::filesystem::remove(path);
+    throw;
+  }
+  tracer.reset();  // closes the waveform
   json all = json::array();
   for (const auto& f : r.frames) all.push_back(machineFrameJson(f, o.machine));
   for (auto& [k, v] : all.back().items()) stats[k] = v;

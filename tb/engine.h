@@ -35,6 +35,7 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, co
 struct SeriesOptions {
   MachineConfig machine;
   std::string vcdPath;
+  std::string traceSpec;  // what the VCD holds of the rtl engine's PEs (tb/trace.h); "" all
   bool progress = false;
 };
 std::vector<Image> renderSeries(Engine e, const std::vector<const Volume*>& volumes,

@@ -160,8 +160,23 @@ TEST_CASE("cli: cycle and rtl render what arch renders, with the machine's timin
     CHECK(vcd.find("$enddefinitions") != std::string::npos);
     CHECK(vcd.find("ray_clk") != std::string::npos);
   }
-  // The rtl waveform holds every PE.
+  // The rtl waveform holds every PE, or those --trace selects; a spec outside the arrays is
+  // bad input, and writes nothing.
   CHECK(slurpBytes(d + "/rtl.vcd").find("pe_0_0") != std::string::npos);
+  REQUIRE(vrsim(args + "--engine rtl --out " + d + "/one.png --vcd " + d +
+                    "/one.vcd --trace ray.pe_3_2",
+                t.path)
+              .status == 0);
+  const std::string one = slurpBytes(d + "/one.vcd");
+  CHECK(one.find("pe_3_2") != std::string::npos);
+  CHECK(one.find("pe_0_0") == std::string::npos);
+  Run bad = vrsim(
+      args + "--engine rtl --out " + d + "/bad.png --vcd " + d + "/bad.vcd --trace ray.pe_99_0",
+      t.path);
+  CHECK(bad.status == 2);
+  CHECK(countLines(bad.err) == 1);
+  CHECK_FALSE(fs::exists(d + "/bad.vcd"));
+  CHECK_FALSE(fs::exists(d + "/bad.png"));
 }
 
 TEST_CASE("cli: a series of volumes renders frame by frame through the double buffer", "[cli]") {

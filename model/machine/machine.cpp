@@ -25,24 +25,10 @@ RunResult run(const std::vector<FrameRequest>& frames, const RunOptions& o) {
   sc_report_handler::set_actions("tracing timescale unit set", SC_INFO, SC_DO_NOTHING);
   auto t0 = std::chrono::steady_clock::now();
   auto top = std::make_unique<Top>("top", frames, o);
-  sc_trace_file* tf = nullptr;
-  if (!o.vcdPath.empty()) {
-    std::string base = o.vcdPath;
-    if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
-    tf = sc_create_vcd_trace_file(base.c_str());
-    tf->set_time_unit(1, SC_PS);  // the 38 MHz clock's edges lie on picoseconds
-    top->traceTo(tf);
-    if (o.rtl) {
-      for (auto& pe : top->warp.pes()->pe) pe.traceTo(tf);
-      top->warp.pes()->traceTo(tf);
-      for (auto& pe : top->rays.pes()->pe) pe.traceTo(tf);
-      top->rays.pes()->traceTo(tf);
-    }
-  }
+  if (o.onElaborated) o.onElaborated(*top);
   sc_start();
   RunResult r;
   r.wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (tf) sc_close_vcd_trace_file(tf);
   if (o.progress) std::fprintf(stderr, "\n");
   r.sizes = top->sizes;
   r.images = top->dsp.images;

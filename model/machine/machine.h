@@ -2,6 +2,7 @@
 // SystemC elaboration. SystemC elaborates once per process: a second call throws.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,9 @@
 namespace vr::machine {
 
 struct RunOptions : TopOptions {
-  std::string vcdPath;  // a VCD of the machine's signals (and, with rtl, of every PE)
+  // Called once the machine is elaborated, before it runs: the caller traces what it
+  // chooses (tb/engine.cpp, with tb/trace.h). An exception from it ends the run unstarted.
+  std::function<void(Top&)> onElaborated;
 };
 
 struct RunResult {
