@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "stimuli/errors.h"
@@ -125,6 +126,29 @@ void AtomicFileSet::commit(const std::vector<std::string>& names) {
     }
     moved.push_back(to);
   }
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  AtomicFile out(path);
+  {
+    std::ofstream f(out.tempPath(), std::ios::binary);
+    if (!f) throw InputError("cannot write " + path);
+    f << text;
+    f.flush();
+    if (!f) throw InputError("cannot write " + path);
+  }
+  out.commit();
+}
+
+void checkOutputFolder(const std::string& path, const char* what) {
+  namespace fs = std::filesystem;
+  fs::path p(path);
+  fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(std::string("cannot write ") + what + " " + path + ": folder " + dir.string() +
+                     " does not exist");
+  if (fs::is_directory(p, ec)) throw InputError(std::string(what) + " " + path + " is a folder");
 }
 
 }  // namespace vr

@@ -55,6 +55,13 @@ class AtomicFileSet {
   std::string target_, dir_, targetDir_;
 };
 
+// Write text to path whole or not at all.
+void writeTextFile(const std::string& path, const std::string& text);
+
+// Fail before any work when an output cannot be written: its folder must exist and the path
+// must not be a folder. `what` names the output in the message ("image", "CSV").
+void checkOutputFolder(const std::string& path, const char* what);
+
 // The folder part of a path ("." when there is none).
 std::string parentFolder(const std::string& path);
 // The file-name part of a path (everything after the last '/').

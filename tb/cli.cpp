@@ -41,31 +41,6 @@ double secondsSince(Clock::time_point t0) {
 
 json vec3Json(const glm::dvec3& a) { return json::array({a.x, a.y, a.z}); }
 
-// Write text to path whole or not at all.
-void writeTextFile(const std::string& path, const std::string& text) {
-  AtomicFile out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary);
-    if (!f) throw InputError("cannot write " + path);
-    f << text;
-    f.flush();
-    if (!f) throw InputError("cannot write " + path);
-  }
-  out.commit();
-}
-
-// Fail before any work when an output cannot be written: its folder must exist.
-void checkOutputPath(const std::string& path, const char* what) {
-  namespace fs = std::filesystem;
-  fs::path p(path);
-  fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw InputError(std::string("cannot write ") + what + " " + path + ": folder " + dir.string() +
-                     " does not exist");
-  if (fs::is_directory(p, ec)) throw InputError(std::string(what) + " " + path + " is a folder");
-}
-
 std::string lowerExtension(const std::string& path) {
   std::string s = path;
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -167,9 +142,9 @@ int runRender(const RenderArgs& a) {
   std::string ext = lowerExtension(a.out);
   if (ext != ".png" && ext != ".exr" && ext != ".tif" && ext != ".tiff")
     throw InputError("unknown image extension '" + ext + "' in " + a.out + " (.png, .exr, .tif)");
-  checkOutputPath(a.out, "image");
-  if (!a.stats.empty()) checkOutputPath(a.stats, "stats");
-  if (!a.vcd.empty()) checkOutputPath(a.vcd, "VCD");
+  checkOutputFolder(a.out, "image");
+  if (!a.stats.empty()) checkOutputFolder(a.stats, "stats");
+  if (!a.vcd.empty()) checkOutputFolder(a.vcd, "VCD");
   checkEngineBuilt(engine, !a.vcd.empty());
 
   ReadOptions ro;
@@ -305,7 +280,7 @@ int runPhantom(const PhantomArgs& a) {
     o.value = uint8_t(a.value);
   }
   o.edge = a.edge;
-  checkOutputPath(a.out, "volume");
+  checkOutputFolder(a.out, "volume");
   Volume v = makePhantom(a.kind, dims, o);
   writeVolume(a.out, v);
   return 0;
@@ -333,7 +308,7 @@ int runCompare(const CompareArgs& a) {
   applyTransferFunction(a.tf, p.tf);
   if (a.views < 0 || a.views > 100000) throw InputError("--views must lie in 0..100000");
   if (lowerExtension(a.out) != ".csv") throw InputError("--out must name a .csv file");
-  checkOutputPath(a.out, "CSV");
+  checkOutputFolder(a.out, "CSV");
   Volume vol = loadVolume(a.volume, ReadOptions{});
   if (a.imageSize > 0) p.width = p.height = a.imageSize;
   std::ostringstream csv;

@@ -232,12 +232,10 @@ class Children {
 
   // Start exe with argv, stdin from /dev/null, stdout and stderr into logPath.
   void start(size_t index, const std::string& exe, const std::vector<std::string>& args,
-             const std::string& logPath, const std::vector<std::string>& env) {
-    std::vector<char*> argv, envp;
+             const std::string& logPath) {
+    std::vector<char*> argv;
     for (const std::string& s : args) argv.push_back(const_cast<char*>(s.c_str()));
     argv.push_back(nullptr);
-    for (const std::string& s : env) envp.push_back(const_cast<char*>(s.c_str()));
-    envp.push_back(nullptr);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
@@ -251,7 +249,7 @@ class Children {
     posix_spawnattr_setsigmask(&attr, &none);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
     pid_t pid = -1;
-    int rc = posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), envp.data());
+    int rc = posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&fa);
     posix_spawnattr_destroy(&attr);
     if (rc != 0) throw std::runtime_error("cannot run " + exe + ": " + std::strerror(rc));
@@ -323,16 +321,6 @@ std::string selfExecutable() {
   return p.string();
 }
 
-// The parent's environment, SystemC's banner off.
-std::vector<std::string> childEnvironment() {
-  std::vector<std::string> env;
-  const std::string quiet = "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=";
-  for (char** e = environ; e && *e; ++e)
-    if (std::string(*e).rfind(quiet, 0) != 0) env.push_back(*e);
-  env.push_back(quiet + "1");
-  return env;
-}
-
 // Check every option before any work (InputError naming the problem).
 void checkSweepArgs(const SweepArgs& a, const std::vector<SweepKey>& keys) {
   if (keys.empty()) throw InputError("sweep needs at least one --set KEY=V1,V2,...");
@@ -354,25 +342,8 @@ void checkSweepArgs(const SweepArgs& a, const std::vector<SweepKey>& keys) {
       throw InputError("volume " + a.volume + " does not exist");
   }
   if (lowerExtension(a.out) != ".csv") throw InputError("--out must name a .csv file: " + a.out);
-  std::string dir = parentFolder(a.out);
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw InputError("cannot write CSV " + a.out + ": folder " + dir + " does not exist");
-  if (fs::is_directory(a.out, ec)) throw InputError("CSV " + a.out + " is a folder");
+  checkOutputFolder(a.out, "CSV");
   checkEngineBuilt(e, false);
-}
-
-// Write text to path whole or not at all.
-void writeWhole(const std::string& path, const std::string& text) {
-  AtomicFile out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary);
-    if (!f) throw InputError("cannot write " + path);
-    f << text;
-    f.flush();
-    if (!f) throw InputError("cannot write " + path);
-  }
-  out.commit();
 }
 
 }  // namespace
@@ -496,7 +467,6 @@ int runCombinations(const SweepArgs& a, const std::vector<SweepKey>& keys,
                     const std::vector<std::vector<std::string>>& combos) {
   ScratchFolder tmp;
   const std::string exe = a.self.empty() ? selfExecutable() : a.self;
-  const std::vector<std::string> env = childEnvironment();
   auto file = [&](size_t k, const char* ext) { return tmp.path + "/" + std::to_string(k) + ext; };
 
   // Run the combinations, up to --jobs at once; stop at the first failure.
@@ -511,7 +481,7 @@ int runCombinations(const SweepArgs& a, const std::vector<SweepKey>& keys,
       std::vector<std::string> rest =
           renderArgsFor(a, keys, combos[next], file(next, ".png"), file(next, ".json"));
       argv.insert(argv.end(), rest.begin(), rest.end());
-      children.start(next, exe, argv, file(next, ".log"), env);
+      children.start(next, exe, argv, file(next, ".log"));
       ++next;
     }
     auto ended = children.waitOne();
@@ -584,7 +554,7 @@ int runCombinations(const SweepArgs& a, const std::vector<SweepKey>& keys,
     }
     csv << "\n";
   }
-  writeWhole(a.out, csv.str());
+  writeTextFile(a.out, csv.str());
   return 0;
 }
 

@@ -12,48 +12,20 @@
 #include <sstream>
 #include <string>
 
+#include "tests/run_vrsim.h"
 #include "tests/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string err, out;
-};
-
-// Run vrsim with args (a shell fragment), capturing stdout and stderr.
-Run vrsim(const std::string& args, const fs::path& dir) {
-  fs::path outFile = dir / "stdout.txt", errFile = dir / "stderr.txt";
-  std::string cmd = std::string(VRSIM_BINARY) + " " + args + " >" + outFile.string() + " 2>" +
-                    errFile.string() + " </dev/null";
-  int rc = std::system(cmd.c_str());
-  Run r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
-  auto slurp = [](const fs::path& p) {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
-  r.out = slurp(outFile);
-  r.err = slurp(errFile);
-  fs::remove(outFile);
-  fs::remove(errFile);
-  return r;
-}
+using vr::test::Run;
+using vr::test::slurpBytes;
+using vr::test::vrsim;
 
 struct TempDir : vr::test::TempDir {
   TempDir() : vr::test::TempDir("cli") {}
 };
-
-std::string slurpBytes(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 long countLines(const std::string& s) {
   long n = 0;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "stimuli/errors.h"
+#include "tests/run_vrsim.h"
 #include "tests/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -23,33 +24,10 @@ using vr::SweepKey;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string err, out;
-};
+using vr::test::Run;
+using vr::test::vrsim;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// Run vrsim with args (a shell fragment), capturing stdout and stderr (SystemC's banner off:
-// these tests are about the sweep).
-Run vrsim(const std::string& args, const fs::path& dir) {
-  fs::path outFile = dir / "stdout.txt", errFile = dir / "stderr.txt";
-  std::string cmd = "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + std::string(VRSIM_BINARY) + " " +
-                    args + " >" + outFile.string() + " 2>" + errFile.string() + " </dev/null";
-  int rc = std::system(cmd.c_str());
-  Run r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
-  r.out = slurp(outFile);
-  r.err = slurp(errFile);
-  fs::remove(outFile);
-  fs::remove(errFile);
-  return r;
-}
+std::string slurp(const fs::path& p) { return vr::test::slurpBytes(p); }
 
 struct TempDir : vr::test::TempDir {
   TempDir() : vr::test::TempDir("sweep") {}

@@ -65,6 +65,19 @@ uint8_t RayArray::delayed(int z, int x, int row) const {
   return planes_[(size_t(z % ringPlanes_) * ctx_.lx + x) * rows_ + row];
 }
 
+// The slot as it enters row y: the voxel's column and plane, V_a, V_b, V_c from the delay
+// lines, no intersections yet.
+RayStreamSlot RayArray::enteringSlot(const Emitted& e, int y) const {
+  RayStreamSlot s;
+  s.valid = true;
+  s.vx = uint16_t(e.x);
+  s.vz = uint16_t(e.z);
+  s.va = delayed(e.z + 1, e.x, y);
+  s.vb = delayed(e.z, e.x, y);
+  s.vc = delayed(e.z - 1, e.x, y);
+  return s;
+}
+
 // The DSP's word for PE x of row y in a pass (an idle PE past the image's last column gets
 // an inactive ray).
 RayLoad RayArray::loadWord(int pass, int x, int y) const {
@@ -133,16 +146,10 @@ RayStreamSlot RayArray::slotAt(int x, int y) {
   if (rtl_) return pes_->peAt(x, y).out.read();
   // PE x's stream register after edge t holds the slot that entered at edge t - cols + x,
   // with what PEs cols-1 .. x wrote into it.
-  RayStreamSlot s;
-  if (edge_ + x < uint64_t(cols_)) return s;
+  if (edge_ + x < uint64_t(cols_)) return RayStreamSlot{};
   const Emitted& e = emittedRing_[(edge_ - cols_ + x) % emittedRing_.size()];
-  if (!e.valid) return s;
-  s.valid = true;
-  s.vx = uint16_t(e.x);
-  s.vz = uint16_t(e.z);
-  s.va = delayed(e.z + 1, e.x, y);
-  s.vb = delayed(e.z, e.x, y);
-  s.vc = delayed(e.z - 1, e.x, y);
+  if (!e.valid) return RayStreamSlot{};
+  RayStreamSlot s = enteringSlot(e, y);
   for (const RowHit& h : e.hits) {
     if (h.row != y) continue;
     for (int i = 0; i < h.count; ++i)
@@ -162,16 +169,7 @@ void RayArray::emit(int k) {
   e.hits.clear();
   ++inFlight_;
   if (rtl_) {
-    for (int y = 0; y < rows_; ++y) {
-      RayStreamSlot s;
-      s.valid = true;
-      s.vx = uint16_t(e.x);
-      s.vz = uint16_t(e.z);
-      s.va = delayed(e.z + 1, e.x, y);
-      s.vb = delayed(e.z, e.x, y);
-      s.vc = delayed(e.z - 1, e.x, y);
-      pe_in[y].write(s);
-    }
+    for (int y = 0; y < rows_; ++y) pe_in[y].write(enteringSlot(e, y));
     return;
   }
   // Row by row, the highest PE first: sort by key row * cols + (cols - 1 - x), which is

@@ -83,6 +83,7 @@ class RayArray : public sc_core::sc_module {
   void emit(int k);
   void finishColumn(const ExitColumn& c, const ExitColumn* a, const ExitColumn* b, int& wrote);
   uint8_t delayed(int z, int x, int row) const;  // the delay lines: warped voxel, 0 outside
+  RayStreamSlot enteringSlot(const Emitted& e, int row) const;
   RayLoad loadWord(int pass, int x, int y) const;
   void commitTo(int id, uint64_t edge);
 

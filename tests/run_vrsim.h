@@ -1,0 +1,42 @@
+// Run the vrsim binary as the tests' contract checks do: its exit status, stdout and stderr.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace vr::test {
+
+struct Run {
+  int status = -1;
+  std::string err, out;
+};
+
+// A file's bytes ("" when it cannot be read).
+inline std::string slurpBytes(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Run vrsim with args (a shell fragment) in the folder dir, capturing stdout and stderr.
+inline Run vrsim(const std::string& args, const std::filesystem::path& dir) {
+  const std::filesystem::path outFile = dir / "stdout.txt", errFile = dir / "stderr.txt";
+  const std::string cmd = std::string(VRSIM_BINARY) + " " + args + " >" + outFile.string() + " 2>" +
+                          errFile.string() + " </dev/null";
+  const int rc = std::system(cmd.c_str());
+  Run r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
+  r.out = slurpBytes(outFile);
+  r.err = slurpBytes(errFile);
+  std::filesystem::remove(outFile);
+  std::filesystem::remove(errFile);
+  return r;
+}
+
+}  // namespace vr::test
