@@ -173,6 +173,9 @@ std::vector<Image> renderSeries(Engine e, const std::vector<const Volume*>& volu
   checkEngineBuilt(e, !o.vcdPath.empty());
   if (e == Engine::Cycle || e == Engine::Rtl)
     return renderMachine(e, volumes, view, p, formats, o, stats);
+  if (!o.traceSpec.empty())
+    throw InputError(std::string("--trace: the ") + engineName(e) +
+                     " engine has no waveform; it selects the rtl engine's PEs");
   std::vector<Image> images;
   for (const Volume* v : volumes) {
     stats = json::object();

@@ -170,10 +170,10 @@ TEST_CASE("cli: a series of volumes renders frame by frame through the double bu
 TEST_CASE("cli: bad machine input is one line, exit 2, no file", "[cli]") {
   TempDir t;
   const std::string d = t.path.string();
-  for (const char* bad :
-       {"--engine cycle --sys-mhz 0", "--engine cycle --fifo-depth 1",
-        "--engine cycle --mem-word-bits 12", "--engine cycle --shade-pipelines 0",
-        "--engine golden --vcd x.vcd", "--engine rtl --image-size 8 --volume-size"}) {
+  for (const char* bad : {"--engine cycle --sys-mhz 0", "--engine cycle --fifo-depth 1",
+                          "--engine cycle --mem-word-bits 12", "--engine cycle --shade-pipelines 0",
+                          "--engine golden --vcd x.vcd", "--engine arch --trace warp",
+                          "--engine rtl --image-size 8 --volume-size"}) {
     std::string cmd =
         std::string("render --volume phantom:spheres:16 --out ") + d + "/x.png " + bad;
     if (std::string(bad).find("--volume-size") != std::string::npos)
