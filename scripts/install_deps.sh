@@ -4,7 +4,11 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libsystemc-dev libglm-dev libopenimageio-dev openimageio-tools catch2 libcli11-dev
       nlohmann-json3-dev libteem-dev libnifti2-dev zlib1g-dev libvolpack1-dev gtkwave python3
-      clang clang-14 libclang-rt-14-dev libfuzzer-14-dev)  # the reader fuzzers (scripts/fuzz.sh)
+      clang clang-14 libclang-rt-14-dev libfuzzer-14-dev  # the reader fuzzers (scripts/fuzz.sh)
+      parallel slurm-wlm  # sweeps beyond one machine (GNU parallel, a Slurm job array)
+      python3-matplotlib python3-pandas python3-skimage  # plots, SSIM
+      librapidcheck-dev  # property tests
+      ffmpeg)  # turntable animations
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
