@@ -53,7 +53,7 @@ target_include_directories(vr_stimuli PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${TEEM_
 target_link_libraries(vr_stimuli PUBLIC PkgConfig::GLM PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m)
 
 add_library(vr_arch STATIC
-  model/arch/arch.cpp model/arch/cost.cpp model/arch/dsp_initialiser.cpp model/arch/formats.cpp
+  model/arch/arch.cpp model/arch/cost.cpp model/arch/dsp_initialiser.cpp model/arch/final_warp.cpp model/arch/formats.cpp
   model/arch/memory.cpp model/arch/shading.cpp model/arch/view.cpp model/arch/warp_array.cpp)
 target_link_libraries(vr_arch PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
 
@@ -67,6 +67,7 @@ target_link_libraries(vr_pe PUBLIC vr_arch PkgConfig::SYSTEMC)
 
 add_library(vr_machine STATIC
   model/machine/double_buffered_memory.cpp model/machine/dsp_initialiser.cpp
+  model/machine/final_warp.cpp
   model/machine/machine.cpp model/machine/machine_config.cpp model/machine/ray_array.cpp
   model/machine/ray_datapath.cpp model/machine/warp_datapath.cpp model/machine/memory_layout.cpp
   model/machine/shading_pipeline.cpp model/machine/top.cpp model/machine/volume_source.cpp
@@ -93,7 +94,8 @@ add_executable(unit_tests
   tests/main_test.cpp tests/arch_accuracy_test.cpp tests/arch_test.cpp tests/cli_test.cpp
   tests/cost_test.cpp tests/golden_test.cpp tests/image_io_test.cpp tests/params_test.cpp
   tests/phantom_test.cpp tests/ray_array_test.cpp
-  tests/shading_test.cpp tests/sweep_test.cpp tests/view_test.cpp tests/volume_io_test.cpp
+  tests/shading_test.cpp tests/sweep_test.cpp tests/upright_test.cpp tests/view_test.cpp
+  tests/volume_io_test.cpp
   tests/warp_array_test.cpp)
 target_link_libraries(unit_tests PRIVATE vr_cli Catch2::Catch2)
 target_compile_definitions(unit_tests PRIVATE VRSIM_BINARY="$<TARGET_FILE:vrsim>"
@@ -134,10 +136,10 @@ add_test(NAME ray_array_rtl_tb_n32 COMMAND ray_array_rtl_tb --n 32 --views 45:45
 # vrsim_machine_test(NAME CASES ARGS...): each entry runs the test cases that apply to it and
 # no other (a case run where it cannot check fails): the tags in CASES of [golden] (a measured
 # bound for the volume), [series] (two frames or more), [rtl] (--check rtl), [pin]
-# (--pin-sys-cycles), beside the untagged ones every entry runs.
+# (--pin-sys-cycles), [upright] (--up), beside the untagged ones every entry runs.
 function(vrsim_machine_test name cases)
   set(filter "")
-  foreach(tag golden series rtl pin)
+  foreach(tag golden series rtl pin upright)
     if(NOT tag IN_LIST cases)
       string(APPEND filter "~[${tag}]")
     endif()
@@ -195,6 +197,19 @@ foreach(vrsim_mode surface composite mip)
 endforeach()
 vrsim_machine_test(machine_tb_rtl_paper_pe "rtl" --check rtl --volume spheres --n 16
   --views quick --mode composite --ray-width 8 --ray-pe paper)
+# The upright screen (--up): the final 2D warp (its own clock, its cycles in the frame) and the
+# quarter turn alone, against arch bit for bit and rtl register for register, over views on
+# either side of range boundaries.
+set(vrsim_upright_views 20:44.5,20:45.5,134.5:80,135.5:80,300:60,30:170)
+vrsim_machine_test(machine_tb_upright_warp "upright" --volume spheres --n 32
+  --views ${vrsim_upright_views} --mode composite --up z)
+vrsim_machine_test(machine_tb_upright_quarter "upright" --volume random --n 24
+  --views ${vrsim_upright_views} --mode surface --up y --upright quarter --ray-width 9)
+vrsim_machine_test(machine_tb_upright_bits "upright" --volume spheres --n 24
+  --views ${vrsim_upright_views} --mode mip --up x --warp2d-frac-bits 8 --warp2d-weight-bits 4
+  --warp2d-pixels 3 --warp2d-mhz 7)
+vrsim_machine_test(machine_tb_rtl_upright "rtl;upright" --check rtl --volume random --n 16
+  --views ${vrsim_upright_views} --mode composite --up z --ray-width 8 --warp2d-mhz 55)
 # The paper's configuration, a full 256^3 -> 384^2 frame on the 40 x 384 ray array (about 5 s
 # each in Release; the sanitizer build leaves them out: the small frames cover the same code),
 # its system clocks pinned (measured; scripts/timing_model.py predicts 70.1 to 77.2 ms, and

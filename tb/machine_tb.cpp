@@ -250,6 +250,26 @@ TEST_CASE("machine: cycle equals rtl, register for register", "[machine][rtl]") 
   }
 }
 
+// The upright screen's price in time: the final warp's clocks are its pixels a clock plus its
+// latency, inside the frame; the quarter turn alone costs none.
+TEST_CASE("machine: the final warp's clocks are in the frame", "[machine][upright]") {
+  if (g->frames.front().view.upright.up == UpAxis::native) FAIL("no --up given: nothing to turn");
+  tb::simulate();
+  const auto& done = g->cycle->frames();
+  REQUIRE(done.size() == g->frames.size());
+  for (size_t k = 0; k < done.size(); ++k) {
+    const machine::FrameStats& s = done[k].stats;
+    INFO("frame " << k << ": " << s.warp2dCycles << " final-warp clocks");
+    if (!g->frames[k].view.finalWarp) {
+      CHECK(s.warp2dCycles == 0);
+      continue;
+    }
+    const int side = done[k].image.width;
+    CHECK(s.warp2dCycles == finalWarpClocks(side, g->options.config.warp2dPixels));
+    CHECK(s.frameTimeMs() * 1e3 >= double(s.warp2dCycles) / g->options.config.warp2dMHz);
+  }
+}
+
 // The parameter table's flags (tb/cli/params.h), as vrsim render takes them: the text given,
 // by name, checked by applySettings after the command line is read. --image is image_size.
 std::vector<tb::Option> paramOptions(std::map<std::string, std::string>& given) {
@@ -293,7 +313,8 @@ void elaborate(Setup& setup, std::vector<std::unique_ptr<machine::Top>>& tops,
   }
   for (const tb::View& v : tb::parseViews(setup.views))
     for (const Volume& vol : setup.volumes)
-      setup.frames.push_back(machine::FrameRequest{&vol, decomposeView(v.theta, v.phi)});
+      setup.frames.push_back(
+          machine::FrameRequest{&vol, decomposeView(v.theta, v.phi, settings.upright)});
   machine::TopOptions o = setup.options;
   o.record = setup.check == "rtl";
   tops.push_back(std::make_unique<machine::Top>("cycle", setup.frames, o));

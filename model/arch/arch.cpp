@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/arch/dsp_initialiser.h"
+#include "model/arch/final_warp.h"
 #include "model/arch/memory.h"
 #include "model/arch/ray_array.h"
 #include "model/arch/shading.h"
@@ -41,6 +42,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
   const int width = p.width > 0 ? p.width : defaultImageSize(vol);
   const int height = p.height > 0 ? p.height : defaultImageSize(vol);
   checkRenderParams(p);
+  checkUpright(view, width, height, formats);
 
   // Memory: store the volume through the coordinate swap.
   // Each stage's storage is kept for this thread's next frame (no allocation, no page
@@ -83,11 +85,17 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
 
   // Screen buffer: turn the arrays' image as the view decomposition says.
   Image img(width, height);
-  for (int row = 0; row < height; ++row)
-    for (int j = 0; j < width; ++j) {
-      int col = view.screenMirror ? width - 1 - j : j;
-      img.at(col, row) = arrayImage[size_t(row) * width + j] / 255.0f;
-    }
+  if (view.upright.up == UpAxis::native) {
+    for (int row = 0; row < height; ++row)
+      for (int j = 0; j < width; ++j) {
+        int col = view.screenMirror ? width - 1 - j : j;
+        img.at(col, row) = arrayImage[size_t(row) * width + j] / 255.0f;
+      }
+  } else {
+    // The upright screen: the address generator's quarter turn, then the final 2D warp.
+    std::vector<uint8_t> screen = uprightImage(view, arrayImage, width, height, formats);
+    for (size_t i = 0; i < screen.size(); ++i) img.pixels[i] = screen[i] / 255.0f;
+  }
 
   if (stats) {
     Stats s;

@@ -173,6 +173,56 @@ int chipsFor(double gates, double gatesPerChip, double utilisation) {
   return int(std::ceil(gates / (gatesPerChip * utilisation) * (1 - 1e-12)));
 }
 
+std::vector<CostLine> quarterTurnLines(int side) {
+  const int a = bitsFor(side);
+  Lines l{{}, CostSite::screen};
+  // The read address is (row, side-1-col) and the like: swap the scan counters, and subtract
+  // from side - 1 (a down count), selected by the two bits of the quarter turn.
+  l.add("quarter turn: column/row swap multiplexers", Component::mux2, 2 * a);
+  l.add("quarter turn: side - 1 - count subtractors", Component::fullAdder, 2 * a);
+  l.add("quarter turn: inverted/straight multiplexers", Component::mux2, 2 * a);
+  l.add("quarter turn register (DSP-loaded)", Component::flipFlop, 2, CostGroup::dspLoaded);
+  return l.v;
+}
+
+std::vector<CostLine> finalWarpLines(const Formats& fmt, int side, int pixelsPerClock) {
+  const int F = fmt.warp2dFracBits, W = fmt.warp2dWeightBits;
+  const int I = bitsFor(side) + 2, R = I + F;  // a source position: signed integer, fraction
+  const int a = bitsFor(side);
+  const double P = pixelsPerClock;
+  Lines l{{}, CostSite::screen};
+  const CostGroup dp = CostGroup::datapath, dsp = CostGroup::dspLoaded;
+  // An a x b array multiplier: a b partial-product ANDs and a (b - 1) full adders.
+  auto multiplier = [&](const std::string& what, int x, int y, double n) {
+    l.add(what + ": partial products", Component::logicGate, n * x * y, dp);
+    l.add(what + ": adder array", Component::fullAdder, n * x * (y - 1), dp);
+  };
+  l.add("row-start registers (column, row; DSP-loaded start)", Component::flipFlop, P * 2 * R, dsp);
+  l.add("C, S increment registers (DSP-loaded)", Component::flipFlop, P * 2 * (F + 2), dsp);
+  l.add("source position registers (column, row)", Component::flipFlop, P * 2 * R, dp);
+  l.add("position adders (column + C, row - S)", Component::fullAdder, P * 2 * R, dp);
+  l.add("row-start adders (column + S, row + C)", Component::fullAdder, P * 2 * R, dp);
+  l.add("position reload multiplexers (next pixel, next row)", Component::mux2, P * 2 * R, dp);
+  l.add("neighbour incrementers (column + 1, row + 1)", Component::fullAdder, P * 2 * I, dp);
+  l.add("bounds comparators (c, c + 1, r, r + 1 < side)", Component::magnitudeBit, P * 4 * I, dp);
+  l.add("outside: sign tests and zero selects of the 4 pixels", Component::logicGate,
+        P * (4 + 4 * 8), dp);
+  l.add("fetch registers (4 pixels, fx, fy)", Component::flipFlop, P * (32 + 2 * W), dp);
+  l.add("horizontal lerps: differences p10 - p00, p11 - p01", Component::fullAdder, P * 2 * 9, dp);
+  multiplier("horizontal lerps: fx x difference (9 x W)", 9, W, 2 * P);
+  l.add("horizontal lerps: (p << W) + product", Component::fullAdder, P * 2 * (9 + W), dp);
+  l.add("lerp registers (top, bottom, fy)", Component::flipFlop, P * (2 * (8 + W) + W), dp);
+  l.add("vertical lerp: difference bottom - top", Component::fullAdder, P * (9 + W), dp);
+  multiplier("vertical lerp: fy x difference ((9 + W) x W)", 9 + W, W, P);
+  l.add("vertical lerp: (top << W) + product, rounded", Component::fullAdder, P * (9 + 2 * W),
+        dp);
+  l.add("output register", Component::flipFlop, P * 8, dp);
+  l.add("scan counters (column, row) and their end tests", Component::flipFlop, 2 * a, dp);
+  l.add("scan counter incrementers", Component::fullAdder, 2 * a, dp);
+  l.add("scan counter end comparators", Component::equalBit, 2 * a, dp);
+  return l.v;
+}
+
 ResolvedFormats paperFormats() {
   return resolveFormats(Formats{}, kPaperN, kPaperImage, kPaperImage);
 }

@@ -37,7 +37,7 @@ const char* componentName(Component c);
 double gateEquivalents(Component c, const GateTable& t);
 
 // Where a line of hardware sits, for the breakdown (and for extras).
-enum class CostSite { warpPe, warpRow, rayPe };
+enum class CostSite { warpPe, warpRow, rayPe, screen };
 // What a line is for: the PE's datapath, the registers the DSP loads (and their load
 // multiplexers), the extra hardware of the `today` ray PE, an extra priced by the caller.
 enum class CostGroup { datapath, dspLoaded, today, extra };
@@ -117,6 +117,13 @@ ArrayCost arrayCost(const ResolvedFormats& fmt, int warpStages, int warpRows, in
                     const std::vector<CostExtra>& extras = {});
 
 int chipsFor(double gates, double gatesPerChip, double utilisation);
+
+// The upright screen (--up; model/arch/final_warp.h), site `screen`: the screen buffer's
+// quarter-turn address generator for a side x side image (both --upright modes), and the
+// final 2D warp (--upright warp) at the formats' warp2d bits: per output pixel a clock, the
+// DDA and the bilinear datapath; once, the scan counters.
+std::vector<CostLine> quarterTurnLines(int side);
+std::vector<CostLine> finalWarpLines(const Formats& fmt, int side, int pixelsPerClock);
 
 // The paper's configuration (section 6.2): 256^3 -> 384^2 at the default formats, a
 // 256 x 384 warp array, a 384-column x 40-row physical ray array, 25 + 25 chips.

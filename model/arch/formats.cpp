@@ -66,6 +66,14 @@ const std::vector<Param<Formats>>& formatsParamTable() {
       bindParam(P::integer("row_bits", nullptr, 0, 13,
                            "Hardware: warp row bits (0: the narrowest that holds the image)"),
                 &F::rowBits),
+      // The final 2D warp's source positions (coordinate + 2 + F bits, at most 48) and its
+      // bilinear weights (at most F: they are the position's top fraction bits).
+      bindParam(P::integer("warp2d_frac_bits", "--warp2d-frac-bits", 4, 24,
+                           "Hardware: fraction bits of the final 2D warp's source positions"),
+                &F::warp2dFracBits),
+      bindParam(P::integer("warp2d_weight_bits", "--warp2d-weight-bits", 1, 12,
+                           "Hardware: bits of the final 2D warp's bilinear weights"),
+                &F::warp2dWeightBits),
       bindParam(P::integer("opacity_bits", nullptr, 4, 16, "Shading: opacity fraction bits"),
                 &F::opacityBits),
       bindParam(P::integer("shade_bits", nullptr, 4, 16, "Shading: shade fraction bits"),

@@ -43,6 +43,11 @@ struct Formats {
   int rayRows = 40;
   int rayWidth = 0;
   RayPeMode rayPe = RayPeMode::today;
+  // The final 2D warp (--up with --upright warp; model/arch/final_warp.h): fraction bits of
+  // its source-position registers and increments, and of its bilinear weights (the
+  // position's top fraction bits).
+  int warp2dFracBits = 16;
+  int warp2dWeightBits = 8;
 };
 
 // The formats' parameters: names (ray_frac_bits, ...), flags, ranges, help.

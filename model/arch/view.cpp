@@ -119,4 +119,84 @@ ViewDecomposition decomposeView(double thetaDeg, double phiDeg) {
   return vd;
 }
 
+const std::vector<Param<UprightParams>>& uprightParamTable() {
+  using P = ParamSpec;
+  using U = UprightParams;
+  static const std::vector<Param<U>> table = {
+      bindParam(P::choice("up", "--up", {"native", "x", "y", "z", "-x", "-y", "-z"},
+                          "View: the image's up: native (the architecture's own, turning by a "
+                          "quarter turn between ranges) or the projection of a world axis"),
+                &U::up),
+      bindParam(P::choice("upright", "--upright", {"warp", "quarter"},
+                          "Machine, with --up: warp (quarter turn in the screen buffer, then "
+                          "the final 2D warp) or quarter (the screen buffer's quarter turn only)"),
+                &U::upright),
+  };
+  return table;
+}
+
+glm::dvec3 upAxisVector(UpAxis a) {
+  switch (a) {
+    case UpAxis::native:
+      return {0, 0, 0};
+    case UpAxis::x:
+      return {1, 0, 0};
+    case UpAxis::y:
+      return {0, 1, 0};
+    case UpAxis::z:
+      return {0, 0, 1};
+    case UpAxis::negX:
+      return {-1, 0, 0};
+    case UpAxis::negY:
+      return {0, -1, 0};
+    case UpAxis::negZ:
+      return {0, 0, -1};
+  }
+  return {0, 0, 0};
+}
+
+glm::dvec3 uprightTarget(UpAxis a, const glm::dvec3& e) {
+  const glm::dvec3 axis = upAxisVector(a);
+  // The next axis, same sign: x -> y -> z -> x.
+  const glm::dvec3 next(axis.z, axis.x, axis.y);
+  const glm::dvec3 aPerp = axis - glm::dot(axis, e) * e;
+  const glm::dvec3 bPerp = next - glm::dot(next, e) * e;
+  const double cap = std::sin(kUpPoleDeg * kPi / 180.0);
+  const glm::dvec3 t = aPerp + std::max(0.0, cap - glm::length(aPerp)) * bPerp;
+  const double len = glm::length(t);
+  // t vanishes at one view in each cap (no tangent field on the sphere is nowhere zero):
+  // there, the next axis's projection.
+  return len > 1e-12 ? t / len : glm::normalize(bPerp);
+}
+
+double screenAngle(const glm::dvec3& e, const glm::dvec3& v, const glm::dvec3& t) {
+  const glm::dvec3 u = glm::cross(v, e);
+  return std::atan2(-glm::dot(t, u), glm::dot(t, v));
+}
+
+ViewDecomposition decomposeView(double thetaDeg, double phiDeg, const UprightParams& upright) {
+  ViewDecomposition vd = decomposeView(thetaDeg, phiDeg);
+  vd.upright = upright;
+  vd.uArrays = vd.u;
+  vd.vArrays = vd.v;
+  if (upright.up == UpAxis::native) {
+    vd.upTarget = vd.v;
+    return vd;
+  }
+  // The turn from the arrays' up to the target: the nearest quarter turn in the screen
+  // buffer's addresses, and what remains (|.| <= 45 degrees) for the 2D warp.
+  vd.upTarget = uprightTarget(upright.up, vd.e);
+  const double alpha = screenAngle(vd.e, vd.v, vd.upTarget);
+  const double quarter = kPi / 2;
+  const int k = int(std::lround(alpha / quarter));
+  vd.quarterTurns = ((k % 4) + 4) % 4;
+  vd.finalWarp = upright.upright == UprightMode::warp;
+  vd.warpAngle = vd.finalWarp ? alpha - k * quarter : 0.0;
+  const double turn = vd.quarterTurns * quarter + vd.warpAngle;
+  const double c = std::cos(turn), s = std::sin(turn);
+  vd.u = c * vd.uArrays + s * vd.vArrays;
+  vd.v = -s * vd.uArrays + c * vd.vArrays;
+  return vd;
+}
+
 }  // namespace vr

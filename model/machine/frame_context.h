@@ -52,6 +52,8 @@ struct FrameStats {
   uint64_t raysActive = 0, samples = 0, samplesLost = 0, samplesShaded = 0, beyondTwo = 0;
   uint64_t samplesSkipped = 0;  // the paper's ray PE: a ray's second sample in one voxel
   int maxSamplesPerVoxelRay = 0;
+  // The final 2D warp (--up, --upright warp): its clocks, from its start to its image out.
+  uint64_t warp2dCycles = 0;
   // The volume's write through TLM (the host), for this frame's volume.
   double writeStartNs = 0, writeEndNs = 0;
   double frameTimeMs() const { return (endNs - startNs) * 1e-6; }

@@ -46,6 +46,12 @@ const std::vector<Param<MachineConfig>>& machineParamTable() {
       bindParam(P::integer("dsp_cycles_per_value", "--dsp-cycles-per-value", 0, 1000,
                            "Machine: DSP system clocks per start value it computes"),
                 &M::dspCyclesPerValue),
+      bindParam(P::real("warp2d_mhz", "--warp2d-mhz", 0.1, 10000,
+                        "Machine: the final 2D warp's clock, MHz (--up, --upright warp)"),
+                &M::warp2dMHz),
+      bindParam(P::integer("warp2d_pixels", "--warp2d-pixels", 1, 64,
+                           "Machine: output pixels the final 2D warp computes a clock"),
+                &M::warp2dPixels),
   };
   return table;
 }

@@ -36,6 +36,11 @@ struct MachineConfig {
   int shadeLatency = 6;  // system clocks from a sample's issue to its pixel update
   // DSP initialiser: system clocks per value it computes (a start value or an increment).
   int dspCyclesPerValue = 1;
+  // The final 2D warp (--up with --upright warp, model/machine/final_warp.h): its own clock,
+  // and the output pixels it computes a clock (each a bilinear datapath, reading four
+  // pixels of the screen buffer's 2 x 2 interleaved banks).
+  double warp2dMHz = 40.0;
+  int warp2dPixels = 1;
 };
 
 // The machine's parameters: names (sys_mhz, ...), flags, ranges, help.

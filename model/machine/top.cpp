@@ -24,6 +24,10 @@ ArraySizes checkFrames(const std::vector<FrameRequest>& frames, const TopOptions
     const std::array<int, 3> dims = frames[i].view.swap.limitedDims({v.nx, v.ny, v.nz});
     checkFits(layoutOf(o.config), dims);
     computeFrameSetup(ctx, frames[i].view, dims);
+    checkUpright(frames[i].view, ctx.width, ctx.height, o.formats);
+    if (frames[i].view.finalWarp != frames[0].view.finalWarp)
+      throw InputError("frame " + std::to_string(i) +
+                       ": every frame of a series must turn upright the same way");
     if (i == 0) {
       s.stages = ctx.fs.warpStages;
       s.rows = ctx.height;
@@ -79,12 +83,14 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       rays("rays", ctx, warp, sizes.rayRows, sizes.cols,
            [&](const RayStream& stream) { return makeRayDatapath(stream); }),
       shading("shading", ctx, rays, screen),
+      screen_done("screen_done"),
       mem_to_warp_level("mem_to_warp_level"),
       warp_to_ray_level("warp_to_ray_level"),
       ray_to_shade_level("ray_to_shade_level"),
       ray_phase("ray_phase"),
       ray_pass("ray_pass") {
   rays_done.write(-1);
+  screen_done.write(-1);
   frame_done.write(-1);
   frame_index.write(-1);
 
@@ -112,7 +118,17 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
   shading.clk(sys_clk);
   shading.in(ray_to_shade);
   shading.rays_done(rays_done);
-  shading.frame_done(frame_done);
+  if (frames.front().view.finalWarp) {
+    // The final 2D warp sits between the screen buffer and the frame's end.
+    warp2d_clk = std::make_unique<sc_clock>("warp2d_clk", sc_time(1e3 / o.config.warp2dMHz, SC_NS));
+    final_warp = std::make_unique<FinalWarp>("final_warp", ctx, screen);
+    final_warp->clk(*warp2d_clk);
+    final_warp->screen_done(screen_done);
+    final_warp->frame_done(frame_done);
+    shading.frame_done(screen_done);
+  } else {
+    shading.frame_done(frame_done);
+  }
 
   SC_METHOD(monitor);
   sensitive << sys_clk.posedge_event();
@@ -185,6 +201,11 @@ void Top::traceTo(sc_trace_file* tf) {
   sc_trace(tf, ray_to_shade_level, p + "ray_to_shade_level");
   sc_trace(tf, ray_phase, p + "ray_phase");
   sc_trace(tf, ray_pass, p + "ray_pass");
+  if (final_warp) {
+    sc_trace(tf, *warp2d_clk, p + "warp2d_clk");
+    sc_trace(tf, screen_done, p + "screen_done");
+    final_warp->traceTo(tf, p + "final_warp.");
+  }
 }
 
 }  // namespace vr::machine

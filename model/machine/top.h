@@ -5,6 +5,7 @@
 //
 //   host --TLM--> memory --mem_to_warp--> warp --warp_to_ray--> rays --ray_to_shade--> shading
 //   (sys clock)           (sys -> warp)         (warp -> ray)          (ray -> sys)   -> screen
+//   -> final 2D warp (with --up and --upright warp: its own clock, warp2d_clk)
 //
 // `cycle` and `rtl` differ only in the data path each array builds (makeWarpDatapath,
 // makeRayDatapath): the closed forms, or the per-PE arrays (WarpArrayRtl, RayArrayRtl).
@@ -18,6 +19,7 @@
 #include "model/machine/cdc_fifo.h"
 #include "model/machine/double_buffered_memory.h"
 #include "model/machine/dsp_initialiser.h"
+#include "model/machine/final_warp.h"
 #include "model/machine/frame_context.h"
 #include "model/machine/ray_array.h"
 #include "model/machine/screen_buffer.h"
@@ -81,6 +83,11 @@ class Top : public sc_core::sc_module {
   WarpArray warp;
   RayArray rays;
   ShadingPipeline shading;
+  // The upright screen's final 2D warp, when the frames ask for it (else none: the screen
+  // buffer's frame_done is the frame's end, as without --up).
+  std::unique_ptr<sc_core::sc_clock> warp2d_clk;
+  std::unique_ptr<FinalWarp> final_warp;
+  sc_core::sc_signal<int> screen_done;
 
  private:
   std::unique_ptr<sc_core::sc_module> makeWarpDatapath(const WarpRing& ring);

@@ -72,6 +72,18 @@ Volume loadVolume(const std::string& spec, const ReadOptions& opts) {
   return makePhantom(kind, {n, n, n}, PhantomOptions{});
 }
 
+// The upright screen's turn (--up): the asked-for axis, the quarter turn of the screen
+// buffer's address generator, the final warp's angle and the arrays' own camera.
+void addUprightJson(json& j, const ViewDecomposition& vd) {
+  j["up"] = paramText(uprightParamTable()[0].spec, double(int(vd.upright.up)));
+  j["upright"] = paramText(uprightParamTable()[1].spec, double(int(vd.upright.upright)));
+  j["quarter_turns"] = vd.quarterTurns;
+  j["final_warp"] = vd.finalWarp;
+  j["warp_angle_deg"] = vd.warpAngle * 180 / M_PI;
+  j["arrays_u"] = vec3Json(vd.uArrays);
+  j["arrays_v"] = vec3Json(vd.vArrays);
+}
+
 struct RenderArgs {
   std::vector<std::string> volumes;
   std::string out, engine = "cycle", stats, vcd, trace;
@@ -108,7 +120,7 @@ int runRender(const RenderArgs& a) {
   const Formats& formats = a.settings.formats;
   checkFormats(formats);
   checkMachineConfig(a.settings.machine);
-  ViewDecomposition view = decomposeView(a.theta, a.phi);
+  ViewDecomposition view = decomposeView(a.theta, a.phi, a.settings.upright);
   std::string ext = lowerExtension(a.out);
   if (ext != ".png" && ext != ".exr" && ext != ".tif" && ext != ".tiff")
     throw InputError("unknown image extension '" + ext + "' in " + a.out + " (.png, .exr, .tif)");
@@ -184,6 +196,7 @@ int runRender(const RenderArgs& a) {
     s["theta_x_deg"] = view.thetaX * 180 / M_PI;
     s["theta_y_deg"] = view.thetaY * 180 / M_PI;
     s["camera"] = {{"e", vec3Json(view.e)}, {"u", vec3Json(view.u)}, {"v", vec3Json(view.v)}};
+    if (view.upright.up != UpAxis::native) addUprightJson(s, view);
     for (auto& [k, v] : engineStats.items()) s[k] = v;
     s["repeat"] = a.repeat;
     if (a.repeat > 1) {
@@ -210,6 +223,7 @@ json cameraJson(const ViewDecomposition& vd) {
   j["theta_x_deg"] = vd.thetaX * 180 / M_PI;
   j["theta_y_deg"] = vd.thetaY * 180 / M_PI;
   j["screen"] = vd.screenMirror ? "mirror columns" : "as the arrays produce it";
+  if (vd.upright.up != UpAxis::native) addUprightJson(j, vd);
   return j;
 }
 
@@ -357,6 +371,8 @@ int runCli(int argc, char** argv) {
   camera->add_option("--theta", camTheta, "View azimuth in degrees");
   camera->add_option("--phi", camPhi, "View polar angle in degrees");
   camera->add_flag("--table", camTable, "Print the table of all six ranges instead");
+  ParamOptions cameraParams;
+  cameraParams.add(camera, {"up", "upright"});
 
   PhantomArgs pa;
   CLI::App* phantom = app.add_subcommand("phantom", "Write a generated test volume");
@@ -395,8 +411,19 @@ int runCli(int argc, char** argv) {
   SweepArgs sa;
   addSweepOptions(sweep, sa);
 
+  // "--up -x": CLI11 takes "-x" for a flag; join it to its option.
+  std::vector<std::string> joined;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool negAxis = i + 1 < argc && (std::string(argv[i + 1]) == "-x" ||
+                                          std::string(argv[i + 1]) == "-y" ||
+                                          std::string(argv[i + 1]) == "-z");
+    joined.push_back(arg == "--up" && negAxis ? arg + "=" + argv[++i] : arg);
+  }
+  std::vector<char*> args;
+  for (std::string& a : joined) args.push_back(a.data());
   try {
-    app.parse(argc, argv);
+    app.parse(int(args.size()), args.data());
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
@@ -407,17 +434,19 @@ int runCli(int argc, char** argv) {
       return runRender(ra);
     }
     if (*camera) {
+      Settings cam;
+      applySettings(cameraParams.given(), cam);
       if (camTable) {
         json t = json::array();
         for (int r = 0; r < 6; ++r) {
           static const double kCentres[6][2] = {{0, 90},   {180, 90}, {90, 90},
                                                 {270, 90}, {0, 0},    {0, 180}};
-          json row = cameraJson(decomposeView(kCentres[r][0], kCentres[r][1]));
+          json row = cameraJson(decomposeView(kCentres[r][0], kCentres[r][1], cam.upright));
           t.push_back(row);
         }
         std::cout << t.dump(2) << "\n";
       } else {
-        std::cout << cameraJson(decomposeView(camTheta, camPhi)).dump() << "\n";
+        std::cout << cameraJson(decomposeView(camTheta, camPhi, cam.upright)).dump() << "\n";
       }
       return 0;
     }

@@ -2,6 +2,7 @@
 #include "tb/cli/engine.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -54,6 +55,19 @@ void addCost(json& stats, const ResolvedFormats& fmt, int warpStages, int warpRo
   stats["gates_ray"] = c.gatesRay;
   stats["chips_warp"] = c.chipsWarp;
   stats["chips_ray"] = c.chipsRay;
+}
+
+// The upright screen's price (--up): the address generator's gates, and with the final warp
+// its gates and (clocked engines) its clock.
+void addUprightCost(json& stats, const ViewDecomposition& view, const Formats& formats, int side,
+                    const MachineConfig& machine) {
+  if (view.upright.up == UpAxis::native) return;
+  const GateTable t;
+  stats["gates_quarter_turn"] = uint64_t(std::llround(totalGates(quarterTurnLines(side), t)));
+  if (!view.finalWarp) return;
+  stats["gates_warp2d"] =
+      uint64_t(std::llround(totalGates(finalWarpLines(formats, side, machine.warp2dPixels), t)));
+  stats["warp2d_pixels"] = machine.warp2dPixels;
 }
 
 json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
@@ -170,6 +184,11 @@ std::vector<Image> renderMachine(Engine e, const std::vector<const Volume*>& vol
   addCost(stats, r.sizes.fmt, r.sizes.stages, r.sizes.rows);
   stats["warp_stages"] = r.sizes.stages;
   stats["warp_rows"] = r.sizes.rows;
+  addUprightCost(stats, view, formats, r.sizes.rows, o.machine);
+  if (view.finalWarp) {
+    stats["warp2d_mhz"] = o.machine.warp2dMHz;
+    stats["warp2d_cycles"] = r.frames.back().warp2dCycles;
+  }
   stats["machine"] = {
       {"mem_lines", o.machine.memLines},
       {"mem_word_bits", o.machine.memWordBits},
@@ -212,7 +231,7 @@ std::vector<Image> renderSeries(Engine e, const std::vector<const Volume*>& volu
   std::vector<Image> images;
   for (const Volume* v : volumes) {
     stats = json::object();
-    images.push_back(renderFrame(e, *v, view, p, formats, stats));
+    images.push_back(renderFrame(e, *v, view, p, formats, stats, "", o.machine));
   }
   return images;
 }
@@ -247,6 +266,7 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, co
     addCost(stats, as.fmt, as.warpStages, as.rows);
     stats["warp_stages"] = as.warpStages;
     stats["warp_rows"] = as.rows;
+    addUprightCost(stats, view, formats, as.rows, machine);
     stats["formats"] = {{"coord_bits", as.coordBits},
                         {"row_bits", as.rowBits},
                         {"ray_frac_bits", as.rayFracBits},

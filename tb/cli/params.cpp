@@ -22,6 +22,7 @@ const std::vector<Setting>& settingsTable() {
     addAll(t, renderParamTable(), &Settings::render);
     addAll(t, formatsParamTable(), &Settings::formats);
     addAll(t, machineParamTable(), &Settings::machine);
+    addAll(t, uprightParamTable(), &Settings::upright);
     // n names the sweep's phantom (phantom:spheres:N), not a flag of vrsim render.
     t.push_back(
         bindParam(ParamSpec::integer("n", nullptr, 1, 8192, "Sweep: side of the generated phantom"),
@@ -54,6 +55,7 @@ void checkSettings(const Settings& s) {
   checkRenderParams(s.render);
   checkFormats(s.formats);
   checkMachineConfig(s.machine);
+  checkParams(uprightParamTable(), s.upright);
   checkParam(setting("n").spec, s.n);
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/arch/formats.h"
+#include "model/arch/view.h"
 #include "model/machine/machine_config.h"
 #include "stimuli/param.h"
 #include "stimuli/render_params.h"
@@ -21,12 +22,13 @@ struct Settings {
   RenderParams render;
   Formats formats;
   MachineConfig machine;
+  UprightParams upright;  // --up, --upright (model/arch/view.h)
   int n = 256;  // the sweep's phantom side (the paper's 256^3)
 };
 
 using Setting = Param<Settings>;
 
-// Render, formats and machine entries in that order, then n.
+// Render, formats and machine entries in that order, then up and upright, then n.
 const std::vector<Setting>& settingsTable();
 
 // The entry of that name, or nullptr.
