@@ -1,15 +1,16 @@
 // The upright screen (--up, --upright; model/arch/final_warp.h): the camera over a dense sweep
 // of views that crosses every range boundary, the final warp's arithmetic, a marker's place
 // in rendered images, and the image error against golden at the same upright camera.
-#include "model/arch/final_warp.h"
-
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "model/arch/arch.h"
 #include "model/arch/cost.h"
+#include "model/arch/final_warp.h"
 #include "model/arch/view.h"
 #include "stimuli/phantom_kind.h"
 #include "tb/golden/golden.h"
@@ -95,7 +96,7 @@ double rmse255(const Image& a, const Image& b) {
 // Views that cross range boundaries in both directions (either side of each boundary, 0.5
 // degrees apart) and sit inside ranges.
 const std::vector<std::pair<double, double>> kBoundaryViews = {
-    {20, 44.5}, {20, 45.5}, {20, 47},    {20, 48},  {44.5, 60}, {45.5, 60}, {134.5, 80},
+    {20, 44.5},  {20, 45.5}, {20, 47},    {20, 48},  {44.5, 60}, {45.5, 60}, {134.5, 80},
     {135.5, 80}, {20, 134},  {20, 136.5}, {300, 60}, {200, 140}, {100, 80},  {30, 170}};
 
 }  // namespace
@@ -166,9 +167,10 @@ TEST_CASE("upright: with the warp, up within 1 degree of the axis's projection",
         REQUIRE(angleBetween(vd.v, vd.upTarget) < 1e-9);
       }
     }
-  std::printf("upright warp: worst angle to the projection %.5f deg, in the caps %.5f deg, "
-              "largest turn between views 0.25 deg apart %.3f deg\n",
-              worst / kDeg, worstPole / kDeg, worstStep / kDeg);
+  std::printf(
+      "upright warp: worst angle to the projection %.5f deg, in the caps %.5f deg, "
+      "largest turn between views 0.25 deg apart %.3f deg\n",
+      worst / kDeg, worstPole / kDeg, worstStep / kDeg);
   CHECK(worst <= 1 * kDeg);
   // Views 0.25 degrees apart outside the caps: the projection turns by at most
   // 0.25 / sin(10) = 1.44 degrees (the turn rate of a projection at 10 degrees from its pole).
@@ -208,11 +210,12 @@ TEST_CASE("upright: the quarter turn alone keeps up within 45 degrees", "[uprigh
         first = false;
       }
     }
-  std::printf("upright quarter: worst angle to the target %.3f deg; largest turn at a range "
-              "boundary %.3f deg (up %d, theta %g phi %g; native %.3f); %d changes of the "
-              "quarter turn inside a range\n",
-              worst / kDeg, worstCrossing / kDeg, worstAxis, worstAt.first, worstAt.second,
-              worstNative / kDeg, switches);
+  std::printf(
+      "upright quarter: worst angle to the target %.3f deg; largest turn at a range "
+      "boundary %.3f deg (up %d, theta %g phi %g; native %.3f); %d changes of the "
+      "quarter turn inside a range\n",
+      worst / kDeg, worstCrossing / kDeg, worstAxis, worstAt.first, worstAt.second,
+      worstNative / kDeg, switches);
   // The issue's bound: up never more than 45 degrees off the asked-for up (nearest quarter).
   CHECK(worst <= kPi / 4 + 1e-9);
   // Frame to frame the picture can still turn: where the nearest quarter turn changes inside
@@ -324,7 +327,8 @@ TEST_CASE("upright: the warp's image error against golden at the upright camera"
     rp.mode = m;
     double worstWarp = 0, worstNative = 0, sumWarp = 0, sumNative = 0;
     for (const auto& [t, ph] : kBoundaryViews) {
-      const ViewDecomposition vd = decomposeView(t, ph, UprightParams{UpAxis::z, UprightMode::warp});
+      const ViewDecomposition vd =
+          decomposeView(t, ph, UprightParams{UpAxis::z, UprightMode::warp});
       const ViewDecomposition nv = decomposeView(t, ph);
       const double ew = rmse255(arch::render(vol, vd, rp),
                                 golden::render(vol, golden::Camera{vd.e, vd.u, vd.v}, rp));
@@ -336,9 +340,10 @@ TEST_CASE("upright: the warp's image error against golden at the upright camera"
       sumNative += en;
     }
     const double k = double(kBoundaryViews.size());
-    std::printf("upright golden error, %s: RMSE warp mean %.2f max %.2f; native mean %.2f max "
-                "%.2f grey levels\n",
-                modeName(m), sumWarp / k, worstWarp, sumNative / k, worstNative);
+    std::printf(
+        "upright golden error, %s: RMSE warp mean %.2f max %.2f; native mean %.2f max "
+        "%.2f grey levels\n",
+        modeName(m), sumWarp / k, worstWarp, sumNative / k, worstNative);
     INFO(modeName(m) << ": warp " << worstWarp << " native " << worstNative);
     // Measured worst RMSE over these 14 views (docs/benchmarks.md, "The upright screen"):
     // surface 17.37, composite 8.26, mip 7.68 grey levels, plus 5% as machine_tb's bounds.
@@ -346,5 +351,34 @@ TEST_CASE("upright: the warp's image error against golden at the upright camera"
     // 8.66, 7.78) at these views.
     const double bound = m == Mode::Surface ? 17.37 : m == Mode::Composite ? 8.26 : 7.68;
     CHECK(worstWarp <= bound * 1.05);
+  }
+}
+
+TEST_CASE("upright: vrsim camera --up prints the camera the engines render", "[upright][cli]") {
+  test::TempDir dir("upright_cli");
+  // Native: today's output, byte for byte.
+  const test::Run plain = test::vrsim("camera --theta 20 --phi 48", dir.path);
+  const test::Run native = test::vrsim("camera --theta 20 --phi 48 --up native", dir.path);
+  REQUIRE(plain.status == 0);
+  CHECK(native.out == plain.out);
+  // A negative axis after --up (CLI11 would take "-x" for a flag).
+  const test::Run negX = test::vrsim("camera --theta 20 --phi 48 --up -x", dir.path);
+  REQUIRE(negX.status == 0);
+  CHECK(negX.out.find("\"up\":\"-x\"") != std::string::npos);
+  const ViewDecomposition vd =
+      decomposeView(20, 48, UprightParams{UpAxis::negX, UprightMode::warp});
+  const nlohmann::json j = nlohmann::json::parse(negX.out);
+  CHECK(j["quarter_turns"].get<int>() == vd.quarterTurns);
+  for (int a = 0; a < 3; ++a) {
+    CHECK(std::abs(j["u"][a].get<double>() - vd.u[a]) < 1e-15);
+    CHECK(std::abs(j["v"][a].get<double>() - vd.v[a]) < 1e-15);
+  }
+  // Bad values: one line naming the parameter, exit 2.
+  for (const char* bad : {"--up w", "--up z --upright sideways"}) {
+    INFO(bad);
+    const test::Run r = test::vrsim(std::string("camera --theta 1 --phi 2 ") + bad, dir.path);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--up") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
 }

@@ -214,8 +214,7 @@ std::vector<CostLine> finalWarpLines(const Formats& fmt, int side, int pixelsPer
   l.add("lerp registers (top, bottom, fy)", Component::flipFlop, P * (2 * (8 + W) + W), dp);
   l.add("vertical lerp: difference bottom - top", Component::fullAdder, P * (9 + W), dp);
   multiplier("vertical lerp: fy x difference ((9 + W) x W)", 9 + W, W, P);
-  l.add("vertical lerp: (top << W) + product, rounded", Component::fullAdder, P * (9 + 2 * W),
-        dp);
+  l.add("vertical lerp: (top << W) + product, rounded", Component::fullAdder, P * (9 + 2 * W), dp);
   l.add("output register", Component::flipFlop, P * 8, dp);
   l.add("scan counters (column, row) and their end tests", Component::flipFlop, 2 * a, dp);
   l.add("scan counter incrementers", Component::fullAdder, 2 * a, dp);

@@ -20,9 +20,9 @@ namespace vr::machine {
 
 class FinalWarp : public sc_core::sc_module {
  public:
-  sc_core::sc_in<bool> clk;          // the final warp's clock
-  sc_core::sc_in<int> screen_done;   // the rendering pipelines: last frame fully composited
-  sc_core::sc_out<int> frame_done;   // last frame whose upright image is out
+  sc_core::sc_in<bool> clk;         // the final warp's clock
+  sc_core::sc_in<int> screen_done;  // the rendering pipelines: last frame fully composited
+  sc_core::sc_out<int> frame_done;  // last frame whose upright image is out
 
   SC_HAS_PROCESS(FinalWarp);
   FinalWarp(const sc_core::sc_module_name& name, FrameContext& ctx, ScreenBuffer& screen);

@@ -1,8 +1,8 @@
 // The screen buffer (paper section 5, Figure 1): one compositing accumulator per pixel,
 // which the rendering pipelines fold their samples into in ray order, and the frame's image
 // once the last sample is in, turned as the view decomposition says: mirrored never, and with
-// --up by the quarter turn its address generator applies (swapped and inverted addresses). It keeps every frame it
-// produced, with what the frame measured.
+// --up by the quarter turn its address generator applies (swapped and inverted addresses).
+// It keeps every frame it produced, with what the frame measured.
 #pragma once
 
 #include <vector>

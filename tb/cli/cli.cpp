@@ -415,9 +415,9 @@ int runCli(int argc, char** argv) {
   std::vector<std::string> joined;
   for (int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
-    const bool negAxis = i + 1 < argc && (std::string(argv[i + 1]) == "-x" ||
-                                          std::string(argv[i + 1]) == "-y" ||
-                                          std::string(argv[i + 1]) == "-z");
+    const bool negAxis =
+        i + 1 < argc && (std::string(argv[i + 1]) == "-x" || std::string(argv[i + 1]) == "-y" ||
+                         std::string(argv[i + 1]) == "-z");
     joined.push_back(arg == "--up" && negAxis ? arg + "=" + argv[++i] : arg);
   }
   std::vector<char*> args;

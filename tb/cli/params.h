@@ -23,7 +23,7 @@ struct Settings {
   Formats formats;
   MachineConfig machine;
   UprightParams upright;  // --up, --upright (model/arch/view.h)
-  int n = 256;  // the sweep's phantom side (the paper's 256^3)
+  int n = 256;            // the sweep's phantom side (the paper's 256^3)
 };
 
 using Setting = Param<Settings>;
