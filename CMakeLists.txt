@@ -79,7 +79,7 @@ target_link_libraries(vr_params PUBLIC vr_arch vr_machine)
 
 add_library(vr_cli STATIC
   tb/cli/cli.cpp tb/cli/compare.cpp tb/cli/engine.cpp tb/cli/image_io.cpp tb/cli/param_options.cpp
-  tb/cli/sweep.cpp)
+  tb/cli/sweep.cpp tb/cli/sweep_rows.cpp)
 target_link_libraries(vr_cli PUBLIC vr_params vr_arch vr_golden vr_machine PkgConfig::OIIO
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 

@@ -6,14 +6,17 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "stimuli/errors.h"
+#include "tb/cli/sweep_rows.h"
 #include "tests/run_vrsim.h"
 #include "tests/temp_dir.h"
 
@@ -55,6 +58,30 @@ SweepArgs archSweep(const std::string& out, std::vector<std::string> sets) {
   a.engine = "arch";
   a.self = VRSIM_BINARY;
   return a;
+}
+
+// The statistics columns every sweep writes after its keys (and theta, phi with --views):
+// the ones a sweep has always had in their order, the new ones, and wall_s last.
+void checkHeader(const std::string& header, const std::string& keys) {
+  INFO(header);
+  const std::string first =
+      "cycles,sys_cycles,warp_cycles,ray_cycles,frame_time_ms,fps,ray_passes,ray_array_rows,"
+      "ray_array_cols,mem_bytes_read,mem_accesses_read,mem_bytes_written,mem_accesses_written,"
+      "samples,gates_warp,gates_ray,chips_warp,chips_ray,";
+  CHECK(header.rfind(keys + first, 0) == 0);
+  for (const char* c :
+       {",gates,", ",chips,", ",mem_bw_mb_s,", ",mem_peak_mb_s,", ",mem_fifo_full_cycles,",
+        ",ray_starved_cycles,", ",shade_busy_cycles,", ",samples_lost,"})
+    CHECK(header.find(c) != std::string::npos);
+  CHECK(header.size() > 7);
+  CHECK(header.compare(header.size() - 7, 7, ",wall_s") == 0);
+}
+
+// The CSV without its last column (wall_s, the one that differs from run to run).
+std::string withoutWall(const std::string& csv) {
+  std::string out;
+  for (const std::string& line : lines(csv)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
 }
 
 // No stray outputs or temporaries in the folder.
@@ -197,7 +224,14 @@ TEST_CASE("sweep: renderArgsFor maps keys to render flags", "[sweep]") {
   // A volume given is used as is; n then makes no sense.
   SweepArgs v;
   v.volume = "brain.den";
-  CHECK(flagValue(vr::renderArgsFor(v, one, {"12"}, "p.png", "p.json"), "--volume") == "brain.den");
+  // (absolute: a job file's command runs anywhere)
+  CHECK(flagValue(vr::renderArgsFor(v, one, {"12"}, "p.png", "p.json"), "--volume") ==
+        (fs::current_path() / "brain.den").string());
+  // A phantom kind without a size takes n.
+  v.volume = "phantom:shepp-logan";
+  CHECK(flagValue(vr::renderArgsFor(v, {{"n", {"24"}}}, {"24"}, "p.png", "p.json"), "--volume") ==
+        "phantom:shepp-logan:24");
+  v.volume = "brain.den";
   CHECK_THROWS_AS(vr::renderArgsFor(v, {{"n", {"8"}}}, {"8"}, "p.png", "p.json"), InputError);
 }
 
@@ -227,10 +261,7 @@ TEST_CASE("sweep: runSweep runs vrsim children and writes one row a combination"
     REQUIRE(vr::runSweep(archSweep(out, {"n=8,12"})) == 0);
     auto rows = lines(slurp(out));
     REQUIRE(rows.size() == 3);
-    CHECK(rows[0] ==
-          "n,cycles,sys_cycles,warp_cycles,ray_cycles,frame_time_ms,fps,ray_passes,ray_array_rows,"
-          "ray_array_cols,mem_bytes_read,mem_accesses_read,mem_bytes_written,mem_accesses_written,"
-          "samples,gates_warp,gates_ray,chips_warp,chips_ray,wall_s");
+    checkHeader(rows[0], "n,");
     // arch counts no cycles nor memory traffic: those cells are empty; the array's shape,
     // samples, gates and wall_s are the child's.
     CHECK(rows[1].rfind("8,,,,,,,", 0) == 0);
@@ -295,23 +326,233 @@ TEST_CASE("sweep: runSweep checks its input before any child runs", "[sweep]") {
   a = archSweep(out, {"n=8"});
   a.phi = 200;
   refuse(a, "phi");
+  // Views, volumes, and the job file's, a row's and a merge's options.
+  auto with = [&](auto change) {
+    SweepArgs x = archSweep(out, {"n=8,12"});
+    change(x);
+    return x;
+  };
+  refuse(with([](SweepArgs& x) { x.views = "0"; }), "--views");
+  refuse(with([](SweepArgs& x) { x.views = "30:60", x.viewGiven = true; }), "--views");
+  refuse(with([](SweepArgs& x) { x.volume = "phantom:cubes"; }), "cubes");
+  refuse(with([&](SweepArgs& x) { x.dims = {4, 4, 4}; }), "--volume");
+  refuse(with([&](SweepArgs& x) { x.tf = {1, 2}; }), "--tf");
+  refuse(with([&](SweepArgs& x) { x.out = "", x.jobsFile = t / "j.txt"; }), "--rows-dir");
+  refuse(with([&](SweepArgs& x) { x.jobsFile = t / "j.txt", x.rowsDir = t / "r"; }), "--merge");
+  refuse(with([&](SweepArgs& x) { x.out = "", x.jobsFile = t / "no/j.txt", x.rowsDir = t / "r"; }),
+         "job file");
+  refuse(with([&](SweepArgs& x) { x.rowsDir = t / "r"; }), "--rows-dir");
+  refuse(with([&](SweepArgs& x) { x.out = "", x.row = 0, x.rowsDir = t / "missing"; }), "missing");
+  refuse(with([&](SweepArgs& x) { x.out = "", x.row = 2, x.rowsDir = t.path; }), "--row 2");
+  refuse(with([&](SweepArgs& x) { x.row = 0, x.rowsDir = t.path, x.resume = true; }), "--resume");
+  refuse(with([&](SweepArgs& x) { x.merge = t.path; }), "--merge");
+  auto merge = [&](const std::string& out) {
+    SweepArgs x;
+    x.merge = t.path, x.out = out;
+    return x;
+  };
+  refuse(merge(""), "--out");
+  refuse(merge(t / "s.txt"), ".csv");
 }
 
 TEST_CASE("sweep: a failing child fails the sweep, naming the combination", "[sweep]") {
   TempDir t;
   const std::string out = t / "s.csv";
   // The child exits 2 (2-bit coordinates cannot hold 8 voxels): bad input, so InputError.
+  // The row before it is kept for --resume, and the message says so.
   CHECK_THROWS_WITH(vr::runSweep(archSweep(out, {"n=8", "coord_bits=3,2"})),
-                    Catch::Contains("coord_bits=2"));
+                    Catch::Contains("coord_bits=2") && Catch::Contains("1 of 2 rows kept") &&
+                        Catch::Contains("--resume"));
+  checkOnly(t, {"s.csv.rows"});
+  CHECK(fs::exists(t / "s.csv.rows/row-000000.json"));
+  // A failing first row keeps nothing. Any other failure is exit 1.
+  CHECK_THROWS_WITH(vr::runSweep(archSweep(out, {"n=8", "coord_bits=2,3"})),
+                    Catch::Contains("coord_bits=2") && !Catch::Contains("kept"));
   checkOnly(t, {});
-  // Any other failure is exit 1.
   SweepArgs a = archSweep(out, {"n=8,12"});
   a.self = "/bin/false";
   CHECK(vr::runSweep(a) == 1);
   checkOnly(t, {});
   a.self = t / "no-such-binary";
-  CHECK_THROWS(vr::runSweep(a));
+  CHECK(vr::runSweep(a) == 1);
   checkOnly(t, {});
+}
+
+TEST_CASE("sweep: parseSweepViews reads lists and spreads N views", "[sweep]") {
+  using V = std::vector<std::pair<double, double>>;
+  CHECK(vr::parseSweepViews("30:60, 200:120.5,0:0") == V{{30, 60}, {200, 120.5}, {0, 0}});
+  CHECK(vr::parseSweepViews("359.5:180") == V{{359.5, 180}});
+  // N views: deterministic, every one valid, spread over both hemispheres and all azimuths.
+  const V twenty = vr::parseSweepViews("20");
+  REQUIRE(twenty.size() == 20);
+  CHECK(vr::parseSweepViews(" 20 ") == twenty);
+  int north = 0, east = 0;
+  for (auto [theta, phi] : twenty) {
+    CHECK(theta >= 0);
+    CHECK(theta < 360);
+    CHECK(phi > 0);
+    CHECK(phi < 180);
+    CHECK(theta * 1000 == std::round(theta * 1000));  // rounded to 0.001 degrees
+    north += phi < 90;
+    east += theta < 180;
+  }
+  CHECK(north == 10);  // equal steps in cos(phi): half each side of the equator
+  CHECK(east >= 8);    // the golden angle spreads azimuths (measured: 10 of 20)
+  CHECK(east <= 12);
+  CHECK(vr::parseSweepViews("1") == V{{0, 90}});
+  for (const char* bad :
+       {"", " ", "0", "-3", "100001", "2.5", "abc", "30", "30:", ":60", "30:60:90", "30:60,",
+        "30:60,,0:0", "x:60", "30:nan", "30:inf", "30:200", "30:-1", "1e999:0"}) {
+    INFO(bad);
+    if (std::string(bad) == "30") continue;  // a count: 30 spread views
+    CHECK_THROWS_AS(vr::parseSweepViews(bad), InputError);
+  }
+  CHECK(vr::parseSweepViews("30").size() == 30);
+}
+
+TEST_CASE("sweep: --views gives one row a combination and view", "[sweep]") {
+  TempDir t;
+  const std::string out = t / "s.csv";
+  SweepArgs a = archSweep(out, {"n=8,10"});
+  a.views = "0:90,45:45,300:150";
+  a.jobs = 2;
+  REQUIRE(vr::runSweep(a) == 0);
+  auto rows = lines(slurp(out));
+  REQUIRE(rows.size() == 7);
+  checkHeader(rows[0], "n,theta,phi,");
+  const char* starts[] = {"8,0,90,",  "8,45,45,",  "8,300,150,",
+                          "10,0,90,", "10,45,45,", "10,300,150,"};
+  for (int i = 0; i < 6; ++i) CHECK(rows[i + 1].rfind(starts[i], 0) == 0);
+  checkOnly(t, {"s.csv"});
+  // Not with --theta or --phi.
+  a.viewGiven = true;
+  CHECK_THROWS_WITH(vr::runSweep(a), Catch::Contains("--views"));
+}
+
+TEST_CASE("sweep: --resume keeps the rows an interrupted sweep wrote", "[sweep]") {
+  TempDir t;
+  const std::string out = t / "s.csv";
+  // A child that fails the n = 12 row while the file FAIL exists: the sweep stops there.
+  const std::string wrapper = t / "vrsim.sh";
+  {
+    std::ofstream w(wrapper);
+    w << "#!/bin/sh\ncase \"$*\" in *spheres:12*) [ -e " << (t / "FAIL")
+      << " ] && exit 1;; esac\nexec " << VRSIM_BINARY << " \"$@\"\n";
+  }
+  fs::permissions(wrapper, fs::perms::owner_all);
+  std::ofstream(t / "FAIL").put('x');
+  SweepArgs a = archSweep(out, {"n=8,10,12,14"});
+  a.self = wrapper;
+  CHECK(vr::runSweep(a) == 1);
+  CHECK(!fs::exists(out));
+  const std::string dir = t / "s.csv.rows";
+  REQUIRE(fs::exists(dir + "/row-000000.json"));
+  REQUIRE(fs::exists(dir + "/row-000001.json"));
+  CHECK(!fs::exists(dir + "/row-000002.json"));
+  const std::string row0 = slurp(dir + "/row-000000.json"), row1 = slurp(dir + "/row-000001.json");
+  fs::remove(t / "FAIL");
+
+  // Another sweep does not take these rows.
+  SweepArgs other = archSweep(out, {"n=8,10,12"});
+  other.self = wrapper;
+  other.resume = true;
+  CHECK_THROWS_WITH(vr::runSweep(other), Catch::Contains("another sweep"));
+  CHECK(slurp(dir + "/row-000000.json") == row0);
+
+  // --resume runs rows 2 and 3 only: rows 0 and 1 (their wall_s too) are the kept ones.
+  a.resume = true;
+  REQUIRE(vr::runSweep(a) == 0);
+  auto rows = lines(slurp(out));
+  REQUIRE(rows.size() == 5);
+  auto cells = [](const std::string& rowFile) {
+    auto j = nlohmann::json::parse(rowFile);
+    std::string line;
+    for (auto& c : j["cells"]) line += (line.empty() ? "" : ",") + c.get<std::string>();
+    return line;
+  };
+  CHECK(rows[1] == cells(row0));
+  CHECK(rows[2] == cells(row1));
+  CHECK(rows[4].rfind("14,", 0) == 0);
+  checkOnly(t, {"s.csv", "vrsim.sh"});
+
+  // The same as a fresh sweep, wall_s aside; without --resume, left-over rows (here one
+  // that is not even a row) are cleared first.
+  const std::string freshDir = t / "fresh.csv.rows";
+  fs::create_directory(freshDir);
+  std::ofstream(freshDir + "/row-000000.json") << "garbage";
+  SweepArgs fresh = archSweep(t / "fresh.csv", {"n=8,10,12,14"});
+  fresh.jobs = 2;
+  REQUIRE(vr::runSweep(fresh) == 0);
+  CHECK(!fs::exists(freshDir));
+  CHECK(withoutWall(slurp(out)) == withoutWall(slurp(t / "fresh.csv")));
+}
+
+TEST_CASE("sweep: a job file's rows merge into the local sweep's CSV", "[sweep]") {
+  TempDir t;
+  SweepArgs a = archSweep("", {"n=8", "image_size=0,16"});
+  a.views = "30:60,200:120";
+  a.jobsFile = t / "jobs.txt";
+  a.rowsDir = t / "rows";
+  REQUIRE(vr::runSweep(a) == 0);
+  auto jobs = lines(slurp(t / "jobs.txt"));
+  REQUIRE(jobs.size() == 4);
+  for (size_t k = 0; k < jobs.size(); ++k) {
+    INFO(jobs[k]);
+    CHECK(jobs[k].rfind(std::string(VRSIM_BINARY) + " sweep ", 0) == 0);
+    CHECK(jobs[k].find(" --rows-dir " + (t / "rows") + " --row " + std::to_string(k)) !=
+          std::string::npos);
+  }
+  checkOnly(t, {"jobs.txt", "rows"});
+  // Run every line (as GNU parallel or a Slurm task would), then merge.
+  for (size_t k = 0; k < jobs.size(); k += 1) REQUIRE(std::system(jobs[k].c_str()) == 0);
+  const std::string merged = t / "merged.csv";
+  REQUIRE(vrsim("sweep --merge " + (t / "rows") + " --out " + merged, t.path).status == 0);
+  SweepArgs local = archSweep(t / "local.csv", a.sets);
+  local.views = a.views;
+  REQUIRE(vr::runSweep(local) == 0);
+  CHECK(withoutWall(slurp(merged)) == withoutWall(slurp(t / "local.csv")));
+  CHECK(lines(slurp(merged)).size() == 5);
+
+  // A merge needs every row of one sweep, whole; else exit 2, no CSV.
+  const std::string rows = t / "rows", bad = t / "bad.csv";
+  auto refuse = [&](const std::string& says) {
+    INFO(says);
+    CHECK_THROWS_WITH(vr::mergeRowFiles(rows, bad), Catch::Contains(says));
+    CHECK(!fs::exists(bad));
+  };
+  fs::rename(rows + "/row-000003.json", t / "row3");
+  Run r = vrsim("sweep --merge " + rows + " --out " + bad, t.path);
+  CHECK(r.status == 2);
+  CHECK(lines(r.err).size() == 1);
+  CHECK(r.err.find("lacks 1 of 4 rows (3)") != std::string::npos);
+  CHECK(!fs::exists(bad));
+  std::ofstream(rows + "/row-000003.json")
+      << "{\"format\": \"vrsim-sweep-row-1\", \"sweep\": \"x\"";
+  refuse("row-000003.json: not a whole sweep row");
+  fs::remove(rows + "/row-000003.json");
+  fs::copy_file(t / "row3", rows + "/row-000099.json");
+  refuse("row-000099.json");  // named for another index
+  fs::remove(rows + "/row-000099.json");
+  fs::rename(t / "row3", rows + "/row-000003.json");
+  REQUIRE(vr::mergeRowFiles(rows, bad) == 4);
+  fs::remove(bad);
+  // Rows of another sweep in the same folder.
+  SweepArgs b = archSweep("", {"n=8"});
+  b.rowsDir = rows;
+  b.row = 0;
+  fs::remove(rows + "/row-000000.json");
+  REQUIRE(vr::runSweep(b) == 0);
+  refuse("different sweeps");
+  // And a job file for the other sweep refuses the folder.
+  b.row = -1;
+  b.jobsFile = t / "jobs2.txt";
+  CHECK_THROWS_WITH(vr::runSweep(b), Catch::Contains("different sweeps"));
+  refuse("different sweeps");
+  fs::remove_all(rows);
+  fs::create_directory(rows);
+  refuse("no sweep rows");
+  fs::remove_all(rows);
+  refuse("does not exist");
 }
 
 TEST_CASE("cli: sweep writes one CSV row a combination", "[cli][sweep]") {
@@ -323,10 +564,7 @@ TEST_CASE("cli: sweep writes one CSV row a combination", "[cli][sweep]") {
   CHECK(r.err.empty());  // stderr is no terminal: no progress line
   auto rows = lines(slurp(out));
   REQUIRE(rows.size() == 3);
-  CHECK(rows[0] ==
-        "n,cycles,sys_cycles,warp_cycles,ray_cycles,frame_time_ms,fps,ray_passes,ray_array_rows,"
-        "ray_array_cols,mem_bytes_read,mem_accesses_read,mem_bytes_written,mem_accesses_written,"
-        "samples,gates_warp,gates_ray,chips_warp,chips_ray,wall_s");
+  checkHeader(rows[0], "n,");
   CHECK(rows[1].rfind("8,,,,,,,", 0) == 0);
   CHECK(rows[2].rfind("12,,,,,,,", 0) == 0);
   checkOnly(t, {"s.csv"});
@@ -359,6 +597,10 @@ TEST_CASE("cli: sweep bad input is one line, exit 2, no file", "[cli][sweep]") {
       {good + " --volume " + d + "/v.nrrd --out " + d + "/s.csv", "'n'"},
       {"sweep --engine arch --set ray_frac_bits=40 --set n=8 --out " + d + "/s.csv",
        "ray_frac_bits=40"},
+      {good + " --views 30:600 --out " + d + "/s.csv", "phi"},
+      {good + " --views 30:60 --theta 10 --out " + d + "/s.csv", "--views"},
+      {good + " --jobs-file " + d + "/j.txt --rows-dir " + d + "/no/r", "does not exist"},
+      {"sweep --merge " + d + "/none --out " + d + "/s.csv", "none"},
   };
   for (const auto& [args, says] : cases) {
     INFO(args);

@@ -27,7 +27,13 @@ std::vector<std::pair<double, double>> coverageViews(int count) {
                                                        {45, corner},
                                                        {225, 180 - corner}})
     views.push_back(v);
-  // A spherical Fibonacci set: even cover of all directions.
+  for (auto v : fibonacciViews(count)) views.push_back(v);
+  return views;
+}
+
+std::vector<std::pair<double, double>> fibonacciViews(int count) {
+  // Even cover of all directions: equal steps in z, the golden angle in azimuth.
+  std::vector<std::pair<double, double>> views;
   const double golden = M_PI * (3.0 - std::sqrt(5.0));
   for (int i = 0; i < count; ++i) {
     double z = 1.0 - 2.0 * (i + 0.5) / count;

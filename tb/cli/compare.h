@@ -23,6 +23,10 @@ struct ViewError {
   nlohmann::ordered_json testStats;         // the test engine's counters
 };
 
+// A spherical Fibonacci set of `count` directions (theta, phi in degrees): an even,
+// deterministic cover of the sphere.
+std::vector<std::pair<double, double>> fibonacciViews(int count);
+
 // Views that cover every range of the view decomposition: a spherical Fibonacci set of
 // `count` directions, the centre of each range, and views on the range boundaries.
 std::vector<std::pair<double, double>> coverageViews(int count);
