@@ -224,6 +224,21 @@ if(NOT VRSIM_SANITIZE)
   set_tests_properties(timing_invariants PROPERTIES LABELS timing TIMEOUT 600)
 endif()
 
+# Sweeps beyond one machine (docs/benchmarks.md, "Sweeps"): a job file run by GNU parallel
+# and merged equals the local sweep's CSV (wall_s aside); the Slurm script's job array (its
+# --dry-run) runs exactly the job file's commands; scripts/plot_sweep.py draws each kind of
+# plot at the size asked and refuses bad input. The plots need Debian's python3 (matplotlib,
+# pandas: scripts/install_deps.sh), which HINTS prefers over another python3 on the PATH.
+find_program(VRSIM_PYTHON3 python3 HINTS /usr/bin)
+add_test(NAME sweep_parallel COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sweep_parallel_test.sh
+  $<TARGET_FILE:vrsim> ${CMAKE_SOURCE_DIR} parallel)
+add_test(NAME sweep_slurm_dry_run COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sweep_parallel_test.sh
+  $<TARGET_FILE:vrsim> ${CMAKE_SOURCE_DIR} slurm)
+add_test(NAME plot_sweep COMMAND ${VRSIM_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/plot_sweep_test.py
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(sweep_parallel sweep_slurm_dry_run plot_sweep PROPERTIES LABELS sweep
+  TIMEOUT 300)
+
 # Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must
 # name signals the dump holds (skipped, exit 77, without vcd2fst).
 foreach(vrsim_array warp ray)

@@ -77,8 +77,15 @@ def pareto_front(xs, ys):
     return sorted(front, key=lambda i: xs[i])
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+class Parser(argparse.ArgumentParser):
+    """Usage errors in one line, exit 2."""
+
+    def error(self, message):
+        fail(message)
+
+
+def main(argv=None):
+    ap = Parser(description=__doc__.split("\n")[0])
     ap.add_argument("csv")
     ap.add_argument("--x", required=True, help="column along x (a key, chips, gates, ...)")
     ap.add_argument("--y", default="fps", help="column along y (default fps)")
@@ -90,10 +97,7 @@ def main():
     ap.add_argument("--title")
     ap.add_argument("--size", default="800x500", help="PNG size WIDTHxHEIGHT in pixels")
     ap.add_argument("--out", required=True, help="output .png")
-    try:
-        args = ap.parse_args()
-    except SystemExit as e:
-        sys.exit(0 if e.code == 0 else 2)
+    args = ap.parse_args(argv)
 
     width, height = parse_size(args.size)
     if not args.out.lower().endswith(".png"):
@@ -104,13 +108,13 @@ def main():
     if args.pareto and args.breakdown:
         fail("--pareto and --breakdown are different plots: choose one")
 
+    if not os.path.isfile(args.csv):
+        fail(f"{args.csv} does not exist")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import pandas as pd
 
-    if not os.path.isfile(args.csv):
-        fail(f"{args.csv} does not exist")
     try:
         df = pd.read_csv(args.csv)
     except Exception as e:  # pandas raises many kinds for a file that is not a CSV
@@ -153,6 +157,7 @@ def main():
         os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, args.out)
     finally:
+        plt.close(fig)
         if os.path.exists(tmp):
             os.remove(tmp)
 

@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""scripts/plot_sweep.py on a small sweep CSV: each kind of plot is a PNG of the size asked
+that decodes and is not blank; bad input is exit 2, one line on stderr, and no PNG.
+
+tests/data/sweep_small.csv is a real sweep: `vrsim sweep --set n=8,12 --set mem_lines=2,3
+--views 30:60,200:120 --out sweep_small.csv` (cycle engine).
+  plot_sweep_test.py SOURCE_DIR
+"""
+import contextlib
+import io
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+
+src = sys.argv[1]
+script = os.path.join(src, "scripts", "plot_sweep.py")
+csv = os.path.join(src, "tests", "data", "sweep_small.csv")
+failures = []
+
+
+sys.path.insert(0, os.path.dirname(script))
+import plot_sweep  # noqa: E402
+
+
+class Result:
+    def __init__(self, returncode, stderr):
+        self.returncode, self.stderr = returncode, stderr
+
+
+def run(*args):
+    """plot_sweep's main in this process (importing pandas once keeps the test short)."""
+    err = io.StringIO()
+    code = 0
+    with contextlib.redirect_stderr(err):
+        try:
+            plot_sweep.main(list(args))
+        except SystemExit as e:
+            code = e.code
+    return Result(code, err.getvalue())
+
+
+def run_process(*args):
+    return subprocess.run([sys.executable, script, *args], capture_output=True, text=True)
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        return None
+    return struct.unpack(">II", head[16:24])
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    import matplotlib.image as mpimg
+
+    good = [
+        (["--x", "n", "--by", "mem_lines"], "800x500"),
+        (["--x", "mem_lines", "--y", "frame_time_ms", "--by", "n"], "640x480"),
+        (["--x", "chips", "--pareto", "--by", "n"], "700x400"),
+        (["--x", "n", "--breakdown"], "1000x450"),
+        (["--x", "theta", "--y", "samples"], "400x300"),
+    ]
+    for i, (args, size) in enumerate(good):
+        out = os.path.join(tmp, f"p{i}.png")
+        r = run(csv, *args, "--size", size, "--out", out)
+        check(r.returncode == 0, f"{args}: exit {r.returncode}: {r.stderr.strip()}")
+        if r.returncode != 0:
+            continue
+        w, h = (int(v) for v in size.split("x"))
+        check(png_size(out) == (w, h), f"{args}: size {png_size(out)}, asked {size}")
+        img = mpimg.imread(out)
+        check(img.shape[:2] == (h, w), f"{args}: decodes to {img.shape}")
+        # Not blank: a plot has more than the background's few colours.
+        check(img.reshape(-1, img.shape[-1])[:, :3].std() > 0.05, f"{args}: blank image")
+    check(sorted(n for n in os.listdir(tmp)) == [f"p{i}.png" for i in range(len(good))],
+          f"stray files: {os.listdir(tmp)}")
+
+    # Bad input: exit 2, one line, no PNG.
+    empty = os.path.join(tmp, "empty.csv")
+    open(empty, "w").write("n,fps\n")
+    junk = os.path.join(tmp, "junk.csv")
+    open(junk, "wb").write(bytes(range(256)) * 4)
+    arch = os.path.join(tmp, "arch.csv")
+    open(arch, "w").write("n,cycles,fps,wall_s\n8,,,0.1\n12,,,0.2\n")
+    out = os.path.join(tmp, "bad.png")
+    bad = [
+        ([os.path.join(tmp, "missing.csv"), "--x", "n"], "does not exist"),
+        ([csv, "--x", "colour"], "no column 'colour'"),
+        ([csv, "--x", "n", "--y", "hue"], "no column 'hue'"),
+        ([csv, "--x", "n", "--by", "hue"], "no column 'hue'"),
+        ([empty, "--x", "n"], "no rows"),
+        ([junk, "--x", "n"], "junk.csv"),
+        ([arch, "--x", "n"], "holds no numbers"),
+        ([arch, "--x", "n", "--breakdown"], "lacks the columns"),
+        ([csv, "--x", "n", "--size", "800"], "--size"),
+        ([csv, "--x", "n", "--size", "20x20"], "--size"),
+        ([csv, "--x", "n", "--pareto", "--breakdown"], "choose one"),
+        ([csv, "--x", "n", "--bogus"], "unrecognized"),
+    ]
+    for args, says in bad:
+        r = run(*args, "--out", out)
+        check(r.returncode == 2 and says in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+              f"{args}: exit {r.returncode}, stderr {r.stderr.strip()!r}, wanted {says!r}")
+        check(not os.path.exists(out), f"{args}: wrote a PNG")
+    for target, says in [(os.path.join(tmp, "p.jpg"), ".png"),
+                         (os.path.join(tmp, "no", "p.png"), "does not exist")]:
+        r = run(csv, "--x", "n", "--out", target)
+        check(r.returncode == 2 and says in r.stderr, f"--out {target}: {r.returncode} {r.stderr}")
+    check(not [n for n in os.listdir(tmp) if n.startswith(".plot_sweep")], "temporaries left")
+
+    # The command itself: one plot, one refusal.
+    out = os.path.join(tmp, "cli.png")
+    r = run_process(csv, "--x", "n", "--size", "300x200", "--out", out)
+    check(r.returncode == 0 and png_size(out) == (300, 200), f"as a command: {r.stderr}")
+    r = run_process(csv, "--x", "colour", "--out", os.path.join(tmp, "cli2.png"))
+    check(r.returncode == 2 and r.stderr.startswith("plot_sweep: ") and
+          len(r.stderr.splitlines()) == 1, f"as a command, bad input: {r.stderr}")
+
+print("FAILED: %d" % len(failures) if failures else "ok")
+sys.exit(1 if failures else 0)
