@@ -110,6 +110,11 @@ set_target_properties(volpack_bench PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED
 target_include_directories(volpack_bench PRIVATE ${VOLPACK_INCLUDE_DIR})
 target_link_libraries(volpack_bench PRIVATE ${VOLPACK_LIBRARY} m)
 
+# scripts/bench_runtime_error.py's renderer: golden or arch at many views in one process,
+# each frame timed alone (tb/bench/render_views.cpp). A benchmark tool, not a test.
+add_executable(render_views tb/bench/render_views.cpp)
+target_link_libraries(render_views PRIVATE vr_cli)
+
 # One executable per testbench: sc_main elaborates once and runs a Catch2 session; one ctest
 # entry per process (SystemC cannot elaborate twice in one process).
 # tb/harness.cpp (sc_main's body, Catch2's implementation) is compiled once for them all.
@@ -238,6 +243,10 @@ add_test(NAME plot_sweep COMMAND ${VRSIM_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/plot
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(sweep_parallel sweep_slurm_dry_run plot_sweep PROPERTIES LABELS sweep
   TIMEOUT 300)
+# OpenImageIO's idiff as the pass/fail gate of arch against golden at one view, with measured
+# thresholds (tests/idiff_gate_test.sh; scripts/bench_runtime_error.py measures the errors).
+add_test(NAME idiff_gate COMMAND bash ${CMAKE_SOURCE_DIR}/tests/idiff_gate_test.sh
+  $<TARGET_FILE:vrsim>)
 
 # Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must
 # name signals the dump holds (skipped, exit 77, without vcd2fst).
