@@ -80,7 +80,7 @@ target_link_libraries(vr_params PUBLIC vr_arch vr_machine)
 
 add_library(vr_cli STATIC
   tb/cli/cli.cpp tb/cli/compare.cpp tb/cli/engine.cpp tb/cli/image_io.cpp tb/cli/param_options.cpp
-  tb/cli/sweep.cpp)
+  tb/cli/sweep.cpp tb/cli/sweep_rows.cpp)
 target_link_libraries(vr_cli PUBLIC vr_params vr_arch vr_golden vr_machine PkgConfig::OIIO
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 
@@ -111,6 +111,11 @@ add_executable(volpack_bench tb/bench/volpack_bench.c)
 set_target_properties(volpack_bench PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_include_directories(volpack_bench PRIVATE ${VOLPACK_INCLUDE_DIR})
 target_link_libraries(volpack_bench PRIVATE ${VOLPACK_LIBRARY} m)
+
+# scripts/bench_runtime_error.py's renderer: golden or arch at many views in one process,
+# each frame timed alone (tb/bench/render_views.cpp). A benchmark tool, not a test.
+add_executable(render_views tb/bench/render_views.cpp)
+target_link_libraries(render_views PRIVATE vr_cli)
 
 # One executable per testbench: sc_main elaborates once and runs a Catch2 session; one ctest
 # entry per process (SystemC cannot elaborate twice in one process).
@@ -238,6 +243,25 @@ if(NOT VRSIM_SANITIZE)
     --vrsim $<TARGET_FILE:vrsim> --n 16 --views 45:45)
   set_tests_properties(timing_invariants PROPERTIES LABELS timing TIMEOUT 600)
 endif()
+
+# Sweeps beyond one machine (docs/benchmarks.md, "Sweeps"): a job file run by GNU parallel
+# and merged equals the local sweep's CSV (wall_s aside); the Slurm script's job array (its
+# --dry-run) runs exactly the job file's commands; scripts/plot_sweep.py draws each kind of
+# plot at the size asked and refuses bad input. The plots need Debian's python3 (matplotlib,
+# pandas: scripts/install_deps.sh), which HINTS prefers over another python3 on the PATH.
+find_program(VRSIM_PYTHON3 python3 HINTS /usr/bin)
+add_test(NAME sweep_parallel COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sweep_parallel_test.sh
+  $<TARGET_FILE:vrsim> ${CMAKE_SOURCE_DIR} parallel)
+add_test(NAME sweep_slurm_dry_run COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sweep_parallel_test.sh
+  $<TARGET_FILE:vrsim> ${CMAKE_SOURCE_DIR} slurm)
+add_test(NAME plot_sweep COMMAND ${VRSIM_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/plot_sweep_test.py
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(sweep_parallel sweep_slurm_dry_run plot_sweep PROPERTIES LABELS sweep
+  TIMEOUT 300)
+# OpenImageIO's idiff as the pass/fail gate of arch against golden at one view, with measured
+# thresholds (tests/idiff_gate_test.sh; scripts/bench_runtime_error.py measures the errors).
+add_test(NAME idiff_gate COMMAND bash ${CMAKE_SOURCE_DIR}/tests/idiff_gate_test.sh
+  $<TARGET_FILE:vrsim>)
 
 # Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must
 # name signals the dump holds (skipped, exit 77, without vcd2fst).
