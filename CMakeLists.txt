@@ -86,6 +86,10 @@ target_link_libraries(vr_cli PUBLIC vr_params vr_arch vr_golden vr_machine PkgCo
 add_executable(vrsim tb/cli/vrsim_main.cpp)
 target_link_libraries(vrsim PRIVATE vr_cli)
 
+# The fixed-point stability study (docs/stability.md, scripts/stability_sweep.py).
+add_executable(stability tb/stability/stability.cpp)
+target_link_libraries(stability PRIVATE vr_cli)
+
 # Unit tests: one Catch2 binary, each TEST_CASE its own ctest entry.
 enable_testing()
 include(Catch)
@@ -94,7 +98,8 @@ add_executable(unit_tests
   tests/cost_test.cpp tests/golden_test.cpp tests/image_io_test.cpp tests/params_test.cpp
   tests/phantom_test.cpp tests/ray_array_test.cpp
   tests/shading_test.cpp tests/sweep_test.cpp tests/view_test.cpp tests/volume_io_test.cpp
-  tests/warp_array_test.cpp)
+  tests/warp_array_test.cpp
+  tests/edge_test.cpp tests/cli_nonsense_test.cpp)
 target_link_libraries(unit_tests PRIVATE vr_cli Catch2::Catch2)
 target_compile_definitions(unit_tests PRIVATE VRSIM_BINARY="$<TARGET_FILE:vrsim>"
   MACHINE_TB_BINARY="$<TARGET_FILE:machine_tb>" VRSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -42,10 +42,12 @@ void initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& di
   fs.warpStages = n;
   fs.entryOffset = int(std::floor((height - dims[1]) / 2.0));
   fs.warpStart.resize(dims[1]);
+  fs.warpStartExact.clear();
   int maxDisplacement = 0;
   for (int y = 0; y < dims[1]; ++y) {
     double t0 = cRow + (y - cLy) * cx - (0 - cLz) * sx;
     fs.warpStart[y] = toFixed(t0 + 0.5, FW);
+    if (fs.keepExact) fs.warpStartExact.push_back(t0 + 0.5);
     double t1 = t0 - (dims[2] - 1) * sx;
     double e = y + fs.entryOffset;
     maxDisplacement =
@@ -80,6 +82,12 @@ void initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& di
   const double phase = glm::dot(cw, dWorld);
   const double tanX = sx / cx;
   fs.rays.assign(size_t(width) * height, RayRegs{});
+  if (fs.keepExact) {
+    fs.warpIncExact = -sx;
+    fs.rayDxExact = sy;
+    fs.rayDzExact = cy * cx;
+    fs.raysExact.assign(fs.rays.size(), FrameSetup::RayExact{});
+  }
   const double xLo = -0.5, xHi = dims[0] - 0.5, zLo = -0.5, zHi = dims[2] - 0.5;
   for (int y = 0; y < height; ++y) {
     const double rowOffset = (y - cRow) * tanX;
@@ -105,12 +113,18 @@ void initialiseFrame(const ViewDecomposition& view, const std::array<int, 3>& di
       r.rz = int32_t(toFixed(z0 + t * dz + 0.5, F));
       // Rounding can leave the first sample a hair outside: step on (in fixed point, as the
       // ray PE would) until it is inside, or give up where the ray only grazes a corner.
-      for (int tries = 0; tries < 4 && !cellInside(r, dims, F); ++tries) {
+      int tries = 0;
+      for (; tries < 4 && !cellInside(r, dims, F); ++tries) {
         r.rx += fs.rayDx;
         r.rz += fs.rayDz;
       }
       r.active = cellInside(r, dims, F);
       fs.rays[size_t(y) * width + j] = r;
+      if (fs.keepExact) {
+        const double ts = t + tries;
+        fs.raysExact[size_t(y) * width + j] = {x0 + ts * dx + 0.5, z0 + ts * dz + 0.5,
+                                               std::max<int64_t>(0, int64_t(std::ceil(tHi - ts)))};
+      }
     }
   }
   fs.dspOps = uint64_t(dims[1]) + uint64_t(width) * height;

@@ -41,6 +41,19 @@ struct FrameSetup {
 
   // The values the DSP computes for this frame: one start per source row plus one per ray.
   uint64_t dspOps = 0;
+
+  // Instrumentation for the stability study (docs/stability.md): with keepExact set before
+  // initialiseFrame, the exact (double) values the registers were rounded from, in the
+  // registers' units (cells, rows; biased as the registers are).
+  bool keepExact = false;
+  std::vector<double> warpStartExact;  // V_y(y', 0) exactly
+  double warpIncExact = 0;             // -sin tX
+  double rayDxExact = 0, rayDzExact = 0;
+  struct RayExact {
+    double x = 0, z = 0;  // the ray's first sample exactly (where rays[] starts)
+    int64_t samples = 0;  // lattice samples of the exact ray inside the volume from there on
+  };
+  std::vector<RayExact> raysExact;
 };
 
 // Compute a frame's set-up into fs (its storage reused). Throws InputError when the formats

@@ -84,6 +84,8 @@ ViewDecomposition decomposeView(double thetaDeg, double phiDeg) {
   ViewDecomposition vd;
   vd.thetaDeg = std::fmod(thetaDeg, 360.0);
   if (vd.thetaDeg < 0) vd.thetaDeg += 360.0;
+  // A tiny negative theta rounds to 360 on the addition: it is the direction theta = 0.
+  if (vd.thetaDeg >= 360.0) vd.thetaDeg = 0.0;
   vd.phiDeg = phiDeg;
   glm::dvec3 eWorld = eyeDirection(vd.thetaDeg, vd.phiDeg);
 

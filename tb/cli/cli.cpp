@@ -220,6 +220,7 @@ struct PhantomArgs {
   std::vector<double> center, lo, hi;
   double radius = -1, edge = 1.0;
   int value = -1;
+  bool radiusGiven = false, valueGiven = false;  // set from the parsed options
 };
 
 int runPhantom(const PhantomArgs& a) {
@@ -231,16 +232,25 @@ int runPhantom(const PhantomArgs& a) {
   PhantomOptions o;
   auto vec3 = [](const std::vector<double>& v, const char* name) {
     if (v.size() != 3) throw InputError(std::string("--") + name + " takes X,Y,Z");
+    for (double c : v)
+      if (!std::isfinite(c)) throw InputError(std::string("--") + name + " must be finite");
     return std::array<double, 3>{v[0], v[1], v[2]};
   };
   if (!a.center.empty()) o.center = vec3(a.center, "center");
   if (!a.lo.empty()) o.lo = vec3(a.lo, "lo");
   if (!a.hi.empty()) o.hi = vec3(a.hi, "hi");
-  if (a.radius >= 0) o.radius = a.radius;
-  if (a.value >= 0) {
-    if (a.value > 255) throw InputError("--value must lie in 0..255");
+  if (a.radiusGiven) {
+    if (!(a.radius > 0 && a.radius <= 1e6))
+      throw InputError("--radius must lie in (0, 1e6] voxels, got " + std::to_string(a.radius));
+    o.radius = a.radius;
+  }
+  if (a.valueGiven) {
+    if (a.value < 0 || a.value > 255) throw InputError("--value must lie in 0..255");
     o.value = uint8_t(a.value);
   }
+  // An edge ramp wider than the largest phantom (8192) is no edge.
+  if (!(a.edge >= 0 && a.edge <= 8192))
+    throw InputError("--edge must lie in 0..8192 voxels, got " + std::to_string(a.edge));
   o.edge = a.edge;
   checkOutputFolder(a.out, "volume");
   Volume v = makePhantom(a.kind, dims, o);
@@ -395,11 +405,18 @@ int runCli(int argc, char** argv) {
   SweepArgs sa;
   addSweepOptions(sweep, sa);
 
+  // An empty value is nonsense for every option that takes one (CLI11 would read it as 0).
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    for (CLI::Option* o : sub->get_options())
+      if (o->get_type_size_max() > 0)
+        o->check([](const std::string& v) { return v.empty() ? std::string("empty value") : ""; });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    // --help prints and succeeds; any other parse error is one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "vrsim: %s\n", e.what());
+    return 2;
   }
   try {
     if (*render) {
@@ -421,7 +438,11 @@ int runCli(int argc, char** argv) {
       }
       return 0;
     }
-    if (*phantom) return runPhantom(pa);
+    if (*phantom) {
+      pa.radiusGiven = phantom->get_option("--radius")->count() > 0;
+      pa.valueGiven = phantom->get_option("--value")->count() > 0;
+      return runPhantom(pa);
+    }
     if (*compare) {
       applySettings(compareParams.given(), ca.settings);
       return runCompare(ca);
