@@ -87,8 +87,16 @@ add_executable(vrsim tb/cli/vrsim_main.cpp)
 target_link_libraries(vrsim PRIVATE vr_cli)
 
 # The fixed-point stability study (docs/stability.md, scripts/stability_sweep.py).
+add_library(vr_stability STATIC tb/stability/stability_study.cpp)
+target_link_libraries(vr_stability PUBLIC vr_arch)
 add_executable(stability tb/stability/stability.cpp)
-target_link_libraries(stability PRIVATE vr_cli)
+target_link_libraries(stability PRIVATE vr_cli vr_stability)
+# CI's reduced study: every whole degree at n = 16, a 5-degree grid at 40 and 10 at 64, with
+# images against golden on some views; fails on any overflow, a ray that never ends, or a
+# drift over the bound derived for the format (tb/stability/stability_study.cpp).
+add_test(NAME stability_n16_every_view COMMAND stability --n 16 --check --quiet --image-every 5000)
+add_test(NAME stability_n40_n64 COMMAND sh -c
+  "$<TARGET_FILE:stability> --n 40 --theta-step 5 --phi-step 5 --image-every 200 --check --quiet >/dev/null && $<TARGET_FILE:stability> --n 64 --theta-step 10 --phi-step 10 --check --quiet >/dev/null")
 
 # Unit tests: one Catch2 binary, each TEST_CASE its own ctest entry.
 enable_testing()
@@ -99,8 +107,8 @@ add_executable(unit_tests
   tests/phantom_test.cpp tests/ray_array_test.cpp
   tests/shading_test.cpp tests/sweep_test.cpp tests/view_test.cpp tests/volume_io_test.cpp
   tests/warp_array_test.cpp
-  tests/edge_test.cpp tests/cli_nonsense_test.cpp)
-target_link_libraries(unit_tests PRIVATE vr_cli Catch2::Catch2)
+  tests/edge_test.cpp tests/cli_nonsense_test.cpp tests/property_test.cpp)
+target_link_libraries(unit_tests PRIVATE vr_cli vr_stability Catch2::Catch2)
 target_compile_definitions(unit_tests PRIVATE VRSIM_BINARY="$<TARGET_FILE:vrsim>"
   MACHINE_TB_BINARY="$<TARGET_FILE:machine_tb>" VRSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(unit_tests vrsim machine_tb)

@@ -30,121 +30,12 @@
 #include "stimuli/errors.h"
 #include "stimuli/phantom_kind.h"
 #include "tb/cli/compare.h"
+#include "tb/stability/stability_study.h"
 
 namespace vr {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-struct ViewResult {
-  double theta = 0, phi = 0;
-  std::string range;
-  double thetaXDeg = 0, thetaYDeg = 0;
-  double warpDrift = 0;     // rows: |V_y - exact| over every (y', z')
-  long warpRowErrors = 0;   // (y', z') whose target row is not the exact value's
-  double rayDriftX = 0;     // cells: |R_x - exact| over every sample of every ray
-  double rayDriftZ = 0;     // planes: |R_z - exact|
-  double warpBound = 0, rayBound = 0;  // derived bounds of this view (below)
-  long overflows = 0;       // register values outside their widths
-  long raysActive = 0, raysNeverFinish = 0;
-  long raysShort = 0, raysLong = 0;  // fewer / more samples than the exact ray has inside
-  long raysMissed = 0;               // the exact ray meets the volume, the register ray not
-  long samplesShort = 0;             // samples the short rays miss at their ends
-  uint64_t voxelsDropped = 0, voxelsCropped = 0;
-  bool imaged = false;
-  double rmse = 0, maxError = 0;
-  uint64_t samplesLost = 0;
-  std::string error;  // InputError: the formats could not hold the frame
-};
-
-// The derived bounds. A start is rounded once (at most half a unit, 2^-(F+1)), an increment
-// once (at most 2^-(F+1) per step), so after k steps the register is within
-// 2^-(F+1) (1 + k) of the exact value; k < planes for V_y, k < the ray's samples for R_x,
-// R_z. (The double arithmetic before rounding adds ~1e-13, far below a unit.)
-double accumulationBound(int fracBits, int64_t steps) {
-  return std::ldexp(1.0, -(fracBits + 1)) * double(1 + std::max<int64_t>(0, steps));
-}
-
-ViewResult studyView(const std::array<int, 3>& worldDims, double theta, double phi,
-                     const Formats& formats, FrameSetup& fs) {
-  ViewResult v;
-  v.theta = theta;
-  v.phi = phi;
-  ViewDecomposition view = decomposeView(theta, phi);
-  v.range = view.rangeName;
-  v.thetaXDeg = view.thetaX * 180 / M_PI;
-  v.thetaYDeg = view.thetaY * 180 / M_PI;
-  const std::array<int, 3> dims = view.swap.limitedDims(worldDims);
-  const int side = defaultImageSide(std::max({dims[0], dims[1], dims[2]}));
-  fs.keepExact = true;
-  try {
-    initialiseFrame(view, dims, side, side, formats, fs);
-  } catch (const InputError& e) {
-    v.error = e.what();
-    return v;
-  }
-  const ResolvedFormats& f = fs.fmt;
-  const int FW = f.warpFracBits, F = f.rayFracBits;
-  const int lx = dims[0], ly = dims[1], lz = dims[2];
-  const WarpPeWidths ww = warpPeWidths(f);
-  const RayPeWidths rw = rayPeWidths(f);
-
-  // Warp rows: V_y(y', z') = start + z' inc, every plane, against the exact value.
-  const double unitW = std::ldexp(1.0, -FW);
-  v.warpBound = accumulationBound(FW, lz - 1);
-  for (int y = 0; y < ly; ++y) {
-    int64_t vy = fs.warpStart[y];
-    for (int z = 0; z < lz; ++z, vy += fs.warpInc) {
-      const double exact = fs.warpStartExact[y] + z * fs.warpIncExact;
-      v.warpDrift = std::max(v.warpDrift, std::abs(double(vy) * unitW - exact));
-      v.warpRowErrors += (vy >> FW) != int64_t(std::floor(exact));
-      // The accumulator: rowBits + 2 integer bits with the sign, FW of fraction.
-      v.overflows += !fitsSigned(vy, ww.vy + FW);
-    }
-  }
-  WarpCounters wc;
-  std::vector<int> source(fs.height);
-  for (int z = 0; z < lz; ++z) warpPlaneMap(fs, z, source.data(), wc);
-  v.voxelsDropped = wc.voxelsDropped * uint64_t(lx);
-  v.voxelsCropped = wc.voxelsCropped * uint64_t(lx);
-
-  // Rays: R = start + k inc is linear in k, so its distance from the exact line is largest
-  // at the first or the last sample; the registers' extremes are there too (and one step
-  // past the last, where the ray leaves).
-  const double unitR = std::ldexp(1.0, -F);
-  v.overflows += !fitsSigned(fs.rayDx, rw.inc) + !fitsSigned(fs.rayDz, rw.inc);
-  if (fs.rayDz <= 0) v.raysNeverFinish = long(fs.rays.size());
-  int64_t maxSteps = 0;
-  for (size_t i = 0; i < fs.rays.size(); ++i) {
-    const RayRegs& r = fs.rays[i];
-    const FrameSetup::RayExact& e = fs.raysExact[i];
-    if (!r.active) {
-      v.raysMissed += e.samples > 0;
-      continue;
-    }
-    ++v.raysActive;
-    if (fs.rayDz <= 0) continue;
-    const int64_t count = raySampleCount(r, fs.rayDx, fs.rayDz, lx, lz, F);
-    maxSteps = std::max(maxSteps, count - 1);
-    if (count > e.samples) ++v.raysLong;
-    if (count < e.samples) {
-      ++v.raysShort;
-      v.samplesShort += long(e.samples - count);
-    }
-    for (int64_t k : {int64_t(0), count - 1}) {
-      const double rx = (r.rx + double(k) * fs.rayDx) * unitR;
-      const double rz = (r.rz + double(k) * fs.rayDz) * unitR;
-      v.rayDriftX = std::max(v.rayDriftX, std::abs(rx - (e.x + k * fs.rayDxExact)));
-      v.rayDriftZ = std::max(v.rayDriftZ, std::abs(rz - (e.z + k * fs.rayDzExact)));
-    }
-    for (int64_t k : {int64_t(0), count}) {
-      v.overflows += !fitsSigned(r.rx + k * fs.rayDx, rw.reg);
-      v.overflows += !fitsSigned(r.rz + k * fs.rayDz, rw.reg);
-    }
-  }
-  v.rayBound = accumulationBound(F, maxSteps);
-  return v;
-}
 
 std::string csvHeader() {
   return "theta,phi,range,theta_x_deg,theta_y_deg,warp_drift,warp_bound,warp_row_errors,"
@@ -160,8 +51,8 @@ std::string csvRow(const ViewResult& v) {
     << v.warpDrift << "," << v.warpBound << "," << v.warpRowErrors << "," << v.rayDriftX << ","
     << v.rayDriftZ << "," << v.rayBound << "," << v.overflows << "," << v.raysActive << ","
     << v.raysNeverFinish << "," << v.raysShort << "," << v.raysLong << "," << v.raysMissed << ","
-    << v.samplesShort << "," << v.voxelsDropped << "," << v.voxelsCropped << "," << v.imaged
-    << "," << v.rmse << "," << v.maxError << "," << v.samplesLost << ",\"" << v.error << "\"\n";
+    << v.samplesShort << "," << v.voxelsDropped << "," << v.voxelsCropped << "," << v.imaged << ","
+    << v.rmse << "," << v.maxError << "," << v.samplesLost << ",\"" << v.error << "\"\n";
   return s.str();
 }
 
@@ -307,5 +198,9 @@ int run(int argc, char** argv) {
 
 }  // namespace
 }  // namespace vr
+
+// libsystemc (linked through the engines) wants an sc_main; this program never elaborates.
+extern "C" int sc_main(int argc, char** argv);
+int sc_main(int argc, char** argv) { return vr::run(argc, argv); }
 
 int main(int argc, char** argv) { return vr::run(argc, argv); }

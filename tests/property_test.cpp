@@ -1,0 +1,108 @@
+// Property tests of the formats' bounds (issue 13, section 4): over random formats, views and
+// sizes (Catch2 generators; each case logs its seed, and `seed` reruns it alone), every
+// register of the warp and ray arrays holds its range over the whole frame, every ray ends,
+// and every accumulation stays within the bound derived for its format
+// (tb/stability/stability_study.cpp): a format either holds the frame or is refused with a
+// message, never a silent wrap.
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "model/arch/arch.h"
+#include "model/arch/pe_types.h"
+#include "model/arch/view.h"
+#include "stimuli/errors.h"
+#include "tb/stability/stability_study.h"
+
+using namespace vr;
+
+namespace {
+
+struct RandomCase {
+  std::array<int, 3> dims;
+  double theta, phi;
+  Formats f;
+};
+
+// A case from a seed: sizes 2..96 a side (a third of them thin: one side 1..3), a view
+// anywhere or (one in four) on a range boundary, fraction widths over the table's ranges.
+RandomCase randomCase(uint32_t seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  RandomCase c;
+  for (int& d : c.dims) d = uniform(2, 96);
+  if (uniform(0, 2) == 0) c.dims[uniform(0, 2)] = uniform(1, 3);
+  if (uniform(0, 3) == 0) {
+    c.theta = 45.0 * uniform(0, 7);
+    c.phi = 45.0 * uniform(0, 4);
+  } else {
+    c.theta = std::uniform_real_distribution<double>(0, 360)(rng);
+    c.phi = std::uniform_real_distribution<double>(0, 180)(rng);
+  }
+  c.f.rayFracBits = uniform(2, 14);
+  c.f.warpFracBits = uniform(1, 24);
+  c.f.pvSlots = uniform(1, 4);
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("property: every register holds its range, every accumulation its bound",
+          "[property][formats]") {
+  const uint32_t seed = GENERATE(range(1u, 301u));
+  RandomCase c = randomCase(seed);
+  INFO("seed " << seed << ": dims " << c.dims[0] << "x" << c.dims[1] << "x" << c.dims[2]
+               << " theta " << c.theta << " phi " << c.phi << " ray_frac_bits " << c.f.rayFracBits
+               << " warp_frac_bits " << c.f.warpFracBits);
+  FrameSetup fs;
+  ViewResult v = studyView(c.dims, c.theta, c.phi, c.f, fs);
+  // Coordinates and rows resolve to the narrowest that hold the size, and every fraction
+  // width the table allows then fits: no frame of these sizes is refused.
+  INFO(v.error);
+  REQUIRE(v.error.empty());
+  CHECK(v.overflows == 0);
+  CHECK(v.raysNeverFinish == 0);
+  CHECK(v.warpDrift <= v.warpBound);
+  CHECK(v.rayDriftX <= v.rayBound);
+  CHECK(v.rayDriftZ <= v.rayBound);
+  // The increments: |dx| <= sin 45 and 1/2 <= dz <= 1 cell, which rayFracBits + 2 signed
+  // bits hold.
+  CHECK(std::abs(fs.rayDx) <= (1 << c.f.rayFracBits));
+  CHECK(fs.rayDz >= (1 << c.f.rayFracBits) / 2 - 1);
+  CHECK(fs.rayDz <= (1 << c.f.rayFracBits));
+}
+
+TEST_CASE("property: arch renders any format it accepts within the two-sample bound",
+          "[property][formats]") {
+  const uint32_t seed = GENERATE(range(1001u, 1041u));
+  RandomCase c = randomCase(seed);
+  for (int& d : c.dims) d = std::min(d, 32);  // a frame each: keep them small
+  INFO("seed " << seed << ": dims " << c.dims[0] << "x" << c.dims[1] << "x" << c.dims[2]
+               << " theta " << c.theta << " phi " << c.phi << " ray_frac_bits " << c.f.rayFracBits
+               << " warp_frac_bits " << c.f.warpFracBits << " pv_slots " << c.f.pvSlots);
+  Volume vol(c.dims[0], c.dims[1], c.dims[2], 200);
+  RenderParams p;
+  p.threads = 1;
+  arch::Stats s;
+  arch::render(vol, decomposeView(c.theta, c.phi), p, c.f, &s);
+  CHECK(s.beyondTwo == 0);
+  CHECK(s.maxSamplesPerVoxelRay <= 2);
+  CHECK(s.samplesLost <= s.samples);
+  // The widths the PEs are built with hold the frame's sizes.
+  const RayPeWidths rw = rayPeWidths(s.fmt);
+  CHECK(fitsUnsigned(std::max(c.dims[0], c.dims[2]) - 1, rw.coord));
+  CHECK(fitsUnsigned(s.fmt.width - 1, rw.pixel));
+}
+
+TEST_CASE("property: a format too narrow for the size is refused, never wrapped",
+          "[property][formats]") {
+  const uint32_t seed = GENERATE(range(2001u, 2051u));
+  std::mt19937 rng(seed);
+  const int n = std::uniform_int_distribution<int>(3, 600)(rng);
+  INFO("seed " << seed << " n " << n);
+  Formats f;
+  f.coordBits = bitsFor(n) - 1;  // one bit short
+  REQUIRE(f.coordBits >= 1);
+  CHECK_THROWS_AS(resolveFormats(f, n, defaultImageSide(n), defaultImageSide(n)), InputError);
+  f.coordBits = bitsFor(n);
+  CHECK_NOTHROW(resolveFormats(f, n, defaultImageSide(n), defaultImageSide(n)));
+}
