@@ -4,6 +4,7 @@
   plot_sweep.py CSV --x KEY [--y fps] [--by KEY] --out PNG       y against any column
   plot_sweep.py CSV --x chips --pareto [--by KEY] --out PNG       the Pareto front marked
   plot_sweep.py CSV --x KEY --breakdown --out PNG                 frame time by stage
+  (any of them with --where KEY=VALUE: only those rows)
 
 Rows that share x (and --by) are averaged (views, or keys not plotted); a bar marks their
 range. --pareto marks the points no other point beats: at most the x (chips, gates, ...) and
@@ -94,6 +95,8 @@ def main(argv=None):
     ap.add_argument("--breakdown", action="store_true", help="frame time by stage and stall")
     ap.add_argument("--logx", action="store_true")
     ap.add_argument("--logy", action="store_true")
+    ap.add_argument("--where", action="append", default=[],
+                    help="KEY=VALUE: only the rows with that value (repeatable)")
     ap.add_argument("--title")
     ap.add_argument("--size", default="800x500", help="PNG size WIDTHxHEIGHT in pixels")
     ap.add_argument("--out", required=True, help="output .png")
@@ -121,6 +124,13 @@ def main(argv=None):
         fail(f"{args.csv}: not a sweep CSV ({str(e).splitlines()[0] if str(e) else type(e).__name__})")
     if df.empty:
         fail(f"{args.csv} holds no rows")
+    for cond in args.where:
+        key, eq, value = cond.partition("=")
+        if not eq or key not in df.columns:
+            fail(f"--where '{cond}' is not KEY=VALUE of a column of {args.csv}")
+        df = df[df[key].astype(str) == value]
+        if df.empty:
+            fail(f"--where '{cond}': no rows left")
     needed = [args.x] + ([] if args.breakdown else [args.y]) + ([args.by] if args.by else [])
     for col in needed:
         if col not in df.columns:

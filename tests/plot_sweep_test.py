@@ -67,7 +67,7 @@ with tempfile.TemporaryDirectory() as tmp:
         (["--x", "mem_lines", "--y", "frame_time_ms", "--by", "n"], "640x480"),
         (["--x", "chips", "--pareto", "--by", "n"], "700x400"),
         (["--x", "n", "--breakdown"], "1000x450"),
-        (["--x", "theta", "--y", "samples"], "400x300"),
+        (["--x", "theta", "--y", "samples", "--where", "n=12"], "400x300"),
     ]
     for i, (args, size) in enumerate(good):
         out = os.path.join(tmp, f"p{i}.png")
@@ -105,6 +105,8 @@ with tempfile.TemporaryDirectory() as tmp:
         ([csv, "--x", "n", "--size", "20x20"], "--size"),
         ([csv, "--x", "n", "--pareto", "--breakdown"], "choose one"),
         ([csv, "--x", "n", "--bogus"], "unrecognized"),
+        ([csv, "--x", "n", "--where", "n=99"], "no rows left"),
+        ([csv, "--x", "n", "--where", "hue=1"], "--where"),
     ]
     for args, says in bad:
         r = run(*args, "--out", out)

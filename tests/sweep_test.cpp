@@ -104,10 +104,32 @@ TEST_CASE("sweep: parseSweepSets reads keys and values", "[sweep]") {
   CHECK(keys[2].values == std::vector<std::string>{"10", "20", "30"});
   // Integers come back canonical; every documented key is known, and takes its default.
   CHECK(vr::parseSweepSets({"n=+08"})[0].values == std::vector<std::string>{"8"});
-  for (const char* k : {"n", "image_size", "ray_width", "sys_mhz", "warp_mhz", "ray_mhz",
-                        "mem_lines", "mem_ns", "mem_word_bits", "fifo_depth", "shade_pipelines",
-                        "ray_frac_bits", "pv_slots", "warp_frac_bits", "coord_bits",
-                        "shade_latency", "dsp_cycles_per_value", "mode", "threshold"}) {
+  for (const char* k : {"n",
+                        "image_size",
+                        "ray_width",
+                        "sys_mhz",
+                        "warp_mhz",
+                        "ray_mhz",
+                        "mem_lines",
+                        "mem_ns",
+                        "mem_word_bits",
+                        "fifo_depth",
+                        "shade_pipelines",
+                        "ray_frac_bits",
+                        "pv_slots",
+                        "warp_frac_bits",
+                        "coord_bits",
+                        "shade_latency",
+                        "dsp_cycles_per_value",
+                        "mode",
+                        "threshold",
+                        "ray_pe",
+                        "mem_order",
+                        "sync_stages",
+                        "mem_mb",
+                        "ray_array",
+                        "ray_rows",
+                        "step"}) {
     INFO(k);
     REQUIRE(vr::sweepKeyDefault(k) != "");
     CHECK(vr::parseSweepSets({std::string(k) + "=" + vr::sweepKeyDefault(k)}).size() == 1);
