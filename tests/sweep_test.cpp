@@ -591,6 +591,14 @@ TEST_CASE("cli: sweep writes one CSV row a combination", "[cli][sweep]") {
   CHECK(rows[2].rfind("12,,,,,,,", 0) == 0);
   checkOnly(t, {"s.csv"});
 
+  // --progress (a terminal's line, asked for): rows done, rate, time left; then a newline.
+  r = vrsim("sweep --engine arch --set n=8,10 --progress --out " + out, t.path);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("\rsweep: 0/2 rows") != std::string::npos);
+  CHECK(r.err.find("\rsweep: 2/2 rows, ") != std::string::npos);
+  CHECK(r.err.find(" rows/s, 0 s left") != std::string::npos);
+  CHECK(r.err.back() == '\n');
+
   // Two keys, two jobs: still nested order.
   r = vrsim("sweep --engine arch --set n=8,12 --set image_size=0,20 --jobs 2 --out " + out, t.path);
   REQUIRE(r.status == 0);

@@ -100,7 +100,8 @@ const std::vector<StatColumn>& statColumns() {
     // The clocks (for the stall columns, which count each domain's own clocks).
     for (const char* n : {"sys_mhz", "warp_mhz", "ray_mhz"}) t.push_back(plain(n));
     // The memory: bandwidth used (bytes read and written over the frame time), the read
-    // side's alone, and the peak the configuration offers (lines x word bytes / access time).
+    // side's alone, and one buffer's peak (lines x word bytes / access time; the read and
+    // the write side each have it).
     t.push_back({"mem_bw_mb_s", [](const json& s) {
                    return perFrame(sum(at(s, {"mem_bytes_read"}), at(s, {"mem_bytes_written"})),
                                    frameMs(s));
