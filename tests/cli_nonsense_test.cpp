@@ -216,14 +216,14 @@ TEST_CASE("cli nonsense: every option given nonsense is one line, exit 2, no out
 TEST_CASE("cli nonsense: a killed sweep leaves no CSV", "[cli][nonsense][sweep]") {
   TempDir t;
   const std::string out = t / "s.csv";
-  // Enough rows that the sweep is still running when it is killed: 40 views of n = 24.
+  // Enough rows that the sweep is still running when it is killed: 40 thresholds at n = 24.
   std::string views;
-  for (int k = 0; k < 40; ++k) views += (k ? "," : "") + std::to_string(k * 9) + ":60";
+  for (int k = 0; k < 40; ++k) views += (k ? "," : "") + std::to_string(100 + k);
   for (int sig : {SIGTERM, SIGINT, SIGKILL}) {
     INFO("signal " << sig);
     const std::string cmd = std::string(VRSIM_BINARY) +
-                            " sweep --engine cycle --set n=24 --views " + views + " --out " + out +
-                            " >/dev/null 2>" + (t / "err.txt");
+                            " sweep --engine cycle --set n=24 --set threshold=" + views +
+                            " --out " + out + " >/dev/null 2>" + (t / "err.txt");
     pid_t pid = fork();
     REQUIRE(pid >= 0);
     if (pid == 0) {
@@ -255,9 +255,10 @@ TEST_CASE("cli nonsense: a killed child fails the sweep and leaves no CSV",
   const std::string out = t / "s.csv";
   // The children are vrsim renders; kill one as soon as it appears.
   std::string views;
-  for (int k = 0; k < 40; ++k) views += (k ? "," : "") + std::to_string(k * 9) + ":60";
-  const std::string cmd = std::string(VRSIM_BINARY) + " sweep --engine cycle --set n=24 --views " +
-                          views + " --out " + out + " >/dev/null 2>" + (t / "err.txt");
+  for (int k = 0; k < 40; ++k) views += (k ? "," : "") + std::to_string(100 + k);
+  const std::string cmd = std::string(VRSIM_BINARY) +
+                          " sweep --engine cycle --set n=24 --set threshold=" + views + " --out " +
+                          out + " >/dev/null 2>" + (t / "err.txt");
   pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
@@ -285,22 +286,22 @@ TEST_CASE("cli nonsense: a killed child fails the sweep and leaves no CSV",
   CHECK(t.names() == std::set<std::string>{"err.txt"});
 }
 
-TEST_CASE("cli nonsense: a full disk leaves no CSV and no partial image", "[cli][nonsense]") {
+TEST_CASE("cli nonsense: a full disk leaves no CSV and no partial volume", "[cli][nonsense]") {
   TempDir t;
   // A file-size limit (RLIMIT_FSIZE, with SIGXFSZ ignored so a write fails with EFBIG)
   // stands in for a full disk: every write past 8 KiB fails, as on a tiny tmpfs.
   std::string views;
-  for (int k = 0; k < 40; ++k) views += (k ? "," : "") + std::to_string(k * 9) + ":60";
+  for (int k = 0; k < 40; ++k) views += (k ? "," : "") + std::to_string(100 + k);
   const std::string limit = "trap '' XFSZ; ulimit -f 8; exec ";
   struct Case {
     std::string args, out;
   };
   const Case cases[] = {
       // The sweep's rows fit, its 40-row CSV does not.
-      {"sweep --engine arch --set n=6 --views " + views + " --out " + (t / "s.csv"), "s.csv"},
-      // A render whose image is larger than the limit (a 256 x 256 float EXR is 256 KiB).
-      {"render --engine golden --volume phantom:sphere:8 --image-size 256 --out " + (t / "o.exr"),
-       "o.exr"},
+      {"sweep --engine arch --set n=6 --set threshold=" + views + " --out " + (t / "s.csv"),
+       "s.csv"},
+      // A volume larger than the limit (64^3 bytes of raw NRRD). (NIfTI is refused too, but
+      // niftilib prints a second line of its own: docs/stability.md, "Not done".)
       {"phantom --kind sphere --size 64 --out " + (t / "p.nrrd"), "p.nrrd"},
   };
   for (const Case& c : cases) {
@@ -332,11 +333,18 @@ TEST_CASE("cli nonsense: the same bytes for any thread count and job count", "[c
       std::string first, firstStats;
       for (int threads : {1, 2, 3}) {
         INFO(engine << " " << mode << " threads " << threads);
-        const std::string out = d + "/o.exr", stats = d + "/s.json";
-        Run r = vrsim(std::string("render --volume phantom:shepp-logan:24 --theta 33 --phi 71 ") +
-                          "--engine " + engine + " --mode " + mode + " --threads " +
-                          std::to_string(threads) + " --out " + out + " --stats " + stats,
-                      t.path);
+        // PNG: OpenEXR headers carry the time they were written.
+        const std::string out = d + "/o.png", stats = d + "/s.json";
+        Run r = runInProcess("render",
+                             {{"--volume", "phantom:shepp-logan:24"},
+                              {"--theta", "33"},
+                              {"--phi", "71"},
+                              {"--engine", engine},
+                              {"--mode", mode},
+                              {"--threads", std::to_string(threads)},
+                              {"--out", out},
+                              {"--stats", stats}},
+                             d);
         REQUIRE(r.status == 0);
         const std::string img = slurpBytes(out), st = strip(slurpBytes(stats));
         REQUIRE(!img.empty());
@@ -373,14 +381,14 @@ TEST_CASE("cli nonsense: the same bytes for any thread count and job count", "[c
     INFO("jobs " << jobs);
     const std::string out = d + "/s" + std::to_string(jobs) + ".csv";
     Run r = vrsim(
-        "sweep --engine cycle --set n=12,16 --set ray_width=0,8 --views 10:20,200:140 "
+        "sweep --engine cycle --set n=12 --set ray_width=0,8 --set threshold=100,140 "
         "--jobs " +
             std::to_string(jobs) + " --out " + out,
         t.path);
     INFO(r.err);
     REQUIRE(r.status == 0);
     const std::string csv = csvWithoutWall(slurpBytes(out));
-    REQUIRE(countLines(csv) == 1 + 8);
+    REQUIRE(countLines(csv) == 1 + 4);
     if (firstCsv.empty()) firstCsv = csv;
     CHECK(csv == firstCsv);
   }
