@@ -54,7 +54,8 @@ target_link_libraries(vr_stimuli PUBLIC PkgConfig::GLM PRIVATE ${TEEM_LIBRARY} $
 
 add_library(vr_arch STATIC
   model/arch/arch.cpp model/arch/cost.cpp model/arch/dsp_initialiser.cpp model/arch/formats.cpp
-  model/arch/memory.cpp model/arch/shading.cpp model/arch/view.cpp model/arch/warp_array.cpp)
+  model/arch/memory.cpp model/arch/shading.cpp model/arch/view.cpp model/arch/warp_array.cpp
+  model/arch/overflow.cpp)
 target_link_libraries(vr_arch PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
 
 add_library(vr_golden STATIC tb/golden/field.cpp tb/golden/golden.cpp tb/golden/minmax.cpp)

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "model/arch/arch.h"
+#include "model/arch/overflow.h"
 #include "model/arch/pe_types.h"
 #include "model/arch/view.h"
 #include "stimuli/errors.h"
@@ -85,6 +86,7 @@ TEST_CASE("property: arch renders any format it accepts within the two-sample bo
   arch::Stats s;
   arch::render(vol, decomposeView(c.theta, c.phi), p, c.f, &s);
   CHECK(s.beyondTwo == 0);
+  CHECK(s.registerOverflows == 0);
   CHECK(s.maxSamplesPerVoxelRay <= 2);
   CHECK(s.samplesLost <= s.samples);
   // The widths the PEs are built with hold the frame's sizes.
@@ -105,4 +107,18 @@ TEST_CASE("property: a format too narrow for the size is refused, never wrapped"
   CHECK_THROWS_AS(resolveFormats(f, n, defaultImageSide(n), defaultImageSide(n)), InputError);
   f.coordBits = bitsFor(n);
   CHECK_NOTHROW(resolveFormats(f, n, defaultImageSide(n), defaultImageSide(n)));
+}
+
+TEST_CASE("property: the overflow count sees a register too narrow for its values",
+          "[property][formats]") {
+  // The counter can fail: the same frame, its registers then taken a bit narrower than the
+  // formats resolved them, wraps and is counted.
+  const uint32_t seed = GENERATE(range(3001u, 3021u));
+  RandomCase c = randomCase(seed);
+  INFO("seed " << seed);
+  FrameSetup fs;
+  initialiseFrame(decomposeView(c.theta, c.phi), c.dims, 64, 64, c.f, fs);
+  CHECK(countRegisterOverflows(fs) == 0);
+  fs.fmt.rowBits = 1;  // V_y: 3 integer bits cannot hold 64 rows
+  CHECK(countRegisterOverflows(fs) > 0);
 }

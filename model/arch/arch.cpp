@@ -7,6 +7,7 @@
 
 #include "model/arch/dsp_initialiser.h"
 #include "model/arch/memory.h"
+#include "model/arch/overflow.h"
 #include "model/arch/ray_array.h"
 #include "model/arch/shading.h"
 #include "model/arch/warp_array.h"
@@ -55,6 +56,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
   storeSwapped(vol, view.swap, limited);
   // DSP: the frame's start values and increments.
   initialiseFrame(view, limited.dims, width, height, formats, fs);
+  const uint64_t overflows = stats ? countRegisterOverflows(fs) : 0;
   int threads = p.threads > 0 ? p.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, height);
   // Warp array: rotate every column about X.
@@ -113,6 +115,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
     s.rowBits = fs.fmt.rowBits;
     s.rayFracBits = fs.fmt.rayFracBits;
     s.warpFracBits = fs.fmt.warpFracBits;
+    s.registerOverflows = overflows;
     *stats = s;
   }
   return img;

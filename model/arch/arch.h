@@ -28,6 +28,7 @@ struct Stats {
   ResolvedFormats fmt;            // the formats the frame resolved to
   int warpStages = 0, rows = 0;   // the warp array's size
   int coordBits = 0, rowBits = 0, rayFracBits = 0, warpFracBits = 0;
+  uint64_t registerOverflows = 0;  // register values outside their widths (bound: never)
 };
 
 // Render one frame. p.width/p.height 0 means the contract's default. Throws InputError

@@ -44,12 +44,20 @@ const std::vector<Param<Formats>>& formatsParamTable() {
                  f.rayWidth = int(std::fmod(v, kPairBase));
                }},
       // The intersection's fractional parts travel as 16-bit signed values.
+      // Bound: R_x, R_z are (coordBits + 2).rayFracBits signed; a ray starts inside and stops
+      // one step (|inc| <= 1 cell) outside, so they hold -1 .. 2^coordBits + 1 cells; the
+      // increments (|x_inc| <= sin 45, 1/2 <= z_inc <= 1) hold in rayFracBits + 2 signed.
+      // resolveFormats refuses coordBits + 2 + rayFracBits > 31; model/arch/overflow.h
+      // counts any wrap (tests/property_test.cpp).
       bindParam(P::integer("ray_frac_bits", "--ray-frac-bits", 2, 16,
                            "Hardware: fraction bits of the ray registers"),
                 &F::rayFracBits),
+      // Bound: V_y is (rowBits + 2).warpFracBits signed; the DSP refuses a frame whose
+      // start or last plane leaves it (dsp_initialiser.cpp), so it never wraps.
       bindParam(P::integer("warp_frac_bits", "--warp-frac-bits", 1, 24,
                            "Hardware: fraction bits of the warp rows' V_y accumulators"),
                 &F::warpFracBits),
+      // Bound: V_x, V_z hold 0 .. 2^coordBits - 1; resolveFormats refuses a volume larger.
       bindParam(P::integer("coord_bits", "--coord-bits", 0, 15,
                            "Hardware: voxel coordinate bits (0: the narrowest that holds the "
                            "volume)"),

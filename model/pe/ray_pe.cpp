@@ -87,7 +87,8 @@ void RayPe::checkWidths(const RayLoad& regs, const RayStreamSlot& s) {
       }
   }
   if (!e.str().empty()) {
-    std::string msg = std::string(name()) + ": register overflow:" + e.str();
+    std::string msg = std::string(name()) + ": register overflow at " +
+                      sc_core::sc_time_stamp().to_string() + ":" + e.str();
     SC_REPORT_ERROR("vr/width", msg.c_str());
   }
 }

@@ -40,7 +40,8 @@ void WarpPe::clock() {
   dropped += uint64_t(drop);
   if (next.valid && !fitsSigned(next.vy, widths.vy)) {
     std::ostringstream s;
-    s << name() << ": V_y " << next.vy << " does not fit its " << widths.vy << "-bit register";
+    s << name() << ": V_y " << next.vy << " does not fit its " << widths.vy << "-bit register at "
+      << sc_time_stamp();
     SC_REPORT_ERROR("vr/width", s.str().c_str());
   }
   v.write(next);

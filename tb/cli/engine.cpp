@@ -240,6 +240,7 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, co
     stats["max_samples_per_voxel_ray"] = as.maxSamplesPerVoxelRay;
     stats["samples_beyond_two"] = as.beyondTwo;
     stats["samples_skipped_paper_pe"] = as.samplesSkipped;
+    stats["register_overflows"] = as.registerOverflows;
     stats["ray_passes"] = as.passes;
     stats["ray_width"] = as.rayWidth;
     stats["ray_array_rows"] = as.rayRows;

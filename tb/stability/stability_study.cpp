@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "model/arch/pe_types.h"
+#include "model/arch/overflow.h"
 #include "model/arch/ray_array.h"
 #include "model/arch/view.h"
 #include "model/arch/warp_array.h"
@@ -43,8 +43,6 @@ ViewResult studyView(const std::array<int, 3>& worldDims, double theta, double p
   const ResolvedFormats& f = fs.fmt;
   const int FW = f.warpFracBits, F = f.rayFracBits;
   const int lx = dims[0], ly = dims[1], lz = dims[2];
-  const WarpPeWidths ww = warpPeWidths(f);
-  const RayPeWidths rw = rayPeWidths(f);
 
   // Warp rows: V_y(y', z') = start + z' inc, every plane, against the exact value.
   const double unitW = std::ldexp(1.0, -FW);
@@ -55,8 +53,6 @@ ViewResult studyView(const std::array<int, 3>& worldDims, double theta, double p
       const double exact = fs.warpStartExact[y] + z * fs.warpIncExact;
       v.warpDrift = std::max(v.warpDrift, std::abs(double(vy) * unitW - exact));
       v.warpRowErrors += (vy >> FW) != int64_t(std::floor(exact));
-      // The accumulator: rowBits + 2 integer bits with the sign, FW of fraction.
-      v.overflows += !fitsSigned(vy, ww.vy + FW);
     }
   }
   WarpCounters wc;
@@ -69,7 +65,7 @@ ViewResult studyView(const std::array<int, 3>& worldDims, double theta, double p
   // at the first or the last sample; the registers' extremes are there too (and one step
   // past the last, where the ray leaves).
   const double unitR = std::ldexp(1.0, -F);
-  v.overflows += !fitsSigned(fs.rayDx, rw.inc) + !fitsSigned(fs.rayDz, rw.inc);
+  v.overflows = long(countRegisterOverflows(fs));
   if (fs.rayDz <= 0) v.raysNeverFinish = long(fs.rays.size());
   int64_t maxSteps = 0;
   for (size_t i = 0; i < fs.rays.size(); ++i) {
@@ -93,10 +89,6 @@ ViewResult studyView(const std::array<int, 3>& worldDims, double theta, double p
       const double rz = (r.rz + double(k) * fs.rayDz) * unitR;
       v.rayDriftX = std::max(v.rayDriftX, std::abs(rx - (e.x + k * fs.rayDxExact)));
       v.rayDriftZ = std::max(v.rayDriftZ, std::abs(rz - (e.z + k * fs.rayDzExact)));
-    }
-    for (int64_t k : {int64_t(0), count}) {
-      v.overflows += !fitsSigned(r.rx + k * fs.rayDx, rw.reg);
-      v.overflows += !fitsSigned(r.rz + k * fs.rayDz, rw.reg);
     }
   }
   v.rayBound = accumulationBound(F, maxSteps);
