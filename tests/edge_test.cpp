@@ -131,7 +131,7 @@ TEST_CASE("edge: a hair from a boundary renders as the boundary does, within gol
   }
 }
 
-TEST_CASE("edge: theta far outside [0, 360) is reduced exactly modulo 360", "[edge][view]") {
+TEST_CASE("edge: theta far outside 0..360 is reduced exactly modulo 360", "[edge][view]") {
   // The decision (docs/stability.md, "The edges"): every finite theta is a direction;
   // std::fmod reduces it exactly (no rounding at any magnitude), so the view is that of the
   // reduced angle, bit for bit. NaN and infinity are refused (view_test).
@@ -242,7 +242,7 @@ TEST_CASE("edge: thin and non-cubic volumes against golden", "[edge][size][accur
   }
 }
 
-TEST_CASE("edge: n = 512 and 1024 resolve wider formats; narrower ones are refused",
+TEST_CASE("edge: n = 512 and 1024 resolve wider formats, narrower ones are refused",
           "[edge][size][formats]") {
   // Thin volumes whose largest side is n (a 1024^3 frame would need gigabytes): the formats
   // follow n, not the other sides.
