@@ -54,7 +54,12 @@ def main():
     ap.add_argument("--plots", default="docs/stability")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", choices=["views", "precision"])
+    ap.add_argument("--plot-only", action="store_true",
+                    help="draw the plots from the CSVs already in --out")
     a = ap.parse_args()
+    if a.plot_only:
+        plot(a, summaries_from_csvs(a.out))
+        return
     binary = os.path.join(a.build, "stability")
     if not os.path.exists(binary):
         sys.exit("stability_sweep: %s not built (cmake --build %s --target stability)" %
@@ -110,6 +115,27 @@ def main():
                 print("    %-18s theta %6.1f phi %6.1f (%s) %.5f" %
                       (k, s[k]["theta"], s[k]["phi"], s[k]["range"], s[k]["value"]))
     plot(a, results)
+
+
+def summaries_from_csvs(out_dir):
+    """The plots' inputs rebuilt from the per-view CSVs of the precision runs."""
+    results = []
+    for name in sorted(os.listdir(out_dir)):
+        parts = name[:-4].split("_")
+        if not name.endswith(".csv") or parts[0] not in ("ray", "warp"):
+            continue
+        rows = [r for r in read_csv(os.path.join(out_dir, name)) if not r["error"]]
+        bits, n = int(parts[2]), int(parts[3][1:])
+        worst = lambda k: {"value": max(float(r[k]) for r in rows)}
+        results.append({"tag": name[:-4], "dims": [n, n, n],
+                        "ray_frac_bits": bits if parts[0] == "ray" else 8,
+                        "warp_frac_bits": bits if parts[0] == "warp" else 16,
+                        "worst_ray_drift_x": worst("ray_drift_x"),
+                        "worst_ray_drift_z": worst("ray_drift_z"),
+                        "worst_warp_drift": worst("warp_drift")})
+    results.sort(key=lambda s: (s["tag"].split("_")[0], s["dims"][0],
+                                s["ray_frac_bits"], s["warp_frac_bits"]))
+    return results
 
 
 def plot(a, results):
