@@ -53,8 +53,9 @@ target_include_directories(vr_stimuli PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${TEEM_
 target_link_libraries(vr_stimuli PUBLIC PkgConfig::GLM PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m)
 
 add_library(vr_arch STATIC
-  model/arch/arch.cpp model/arch/cost.cpp model/arch/dsp_initialiser.cpp model/arch/final_warp.cpp model/arch/formats.cpp
-  model/arch/memory.cpp model/arch/shading.cpp model/arch/view.cpp model/arch/warp_array.cpp)
+  model/arch/arch.cpp model/arch/cost.cpp model/arch/dsp_initialiser.cpp
+  model/arch/final_warp.cpp model/arch/formats.cpp model/arch/memory.cpp model/arch/overflow.cpp
+  model/arch/shading.cpp model/arch/view.cpp model/arch/warp_array.cpp)
 target_link_libraries(vr_arch PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
 
 add_library(vr_golden STATIC tb/golden/field.cpp tb/golden/golden.cpp tb/golden/minmax.cpp)
