@@ -195,6 +195,24 @@ foreach(vrsim_mode surface composite mip)
 endforeach()
 vrsim_machine_test(machine_tb_rtl_paper_pe "rtl" --check rtl --volume spheres --n 16
   --views quick --mode composite --ray-width 8 --ray-pe paper)
+# The accuracy options beyond the paper (--accuracy best: vyfrac, grad): cycle against arch bit
+# for bit and within golden's measured bounds (the options only lower the error), rtl against
+# cycle on delay lines and on the ring of a band, where V_f recirculates with V_b, V_c.
+foreach(vrsim_mode surface composite mip)
+  vrsim_machine_test(machine_tb_accuracy_${vrsim_mode} "golden"
+    --volume spheres --n 40 --views quick --mode ${vrsim_mode} --accuracy best)
+endforeach()
+vrsim_machine_test(machine_tb_rtl_accuracy "rtl" --check rtl --volume spheres --n 16
+  --views quick --mode composite --ray-width 8 --accuracy best)
+vrsim_machine_test(machine_tb_rtl_accuracy_ring "rtl" --check rtl --volume random --n 16
+  --views quick --mode surface --ray-array 6x0 --accuracy vyfrac --vy-frac-bits 3)
+# They cost no clock: a frame pinned at the system clocks the native machine takes (measured:
+# vrsim render --volume phantom:spheres:64 --theta 45 --phi 45 --stats: 28123 cycles; the
+# paper's 256^3 frame with --accuracy best also takes its 1,541,344, docs/benchmarks.md).
+vrsim_machine_test(machine_tb_accuracy_cycles "pin" --volume spheres --n 64 --views paper
+  --mode surface --accuracy best --pin-sys-cycles 28123)
+vrsim_machine_test(machine_tb_native_cycles "pin" --volume spheres --n 64 --views paper
+  --mode surface --pin-sys-cycles 28123)
 # The paper's configuration, a full 256^3 -> 384^2 frame on the 40 x 384 ray array (about 5 s
 # each in Release; the sanitizer build leaves them out: the small frames cover the same code),
 # its system clocks pinned (measured; scripts/timing_model.py predicts 70.1 to 77.2 ms, and

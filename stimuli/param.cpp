@@ -5,6 +5,7 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 
 #include "stimuli/errors.h"
@@ -30,7 +31,8 @@ std::string flagSuffix(const ParamSpec& p) {
 // "threshold=300 must be in 0..255 (--threshold)".
 [[noreturn]] void refuse(const ParamSpec& p, const std::string& text) {
   const std::string range = paramRange(p);
-  const bool words = range.rfind("one of ", 0) == 0 || range.rfind("at least ", 0) == 0;
+  const bool words = range.rfind("one of ", 0) == 0 || range.rfind("at least ", 0) == 0 ||
+                     range.rfind("a list of ", 0) == 0;
   throw InputError(std::string(p.name) + "=" + text + " must be " + (words ? "" : "in ") + range +
                    flagSuffix(p));
 }
@@ -71,6 +73,16 @@ ParamSpec ParamSpec::pair(const char* name, const char* flag, double lo, double 
   return p;
 }
 
+ParamSpec ParamSpec::set(const char* name, const char* flag, std::vector<std::string> choices,
+                         const char* allWord, const char* help) {
+  ParamSpec p = choice(name, flag, std::move(choices), help);
+  p.kind = ParamKind::Set;
+  p.lo = 0;
+  p.hi = std::ldexp(1.0, int(p.choices.size())) - 1;
+  p.allWord = allWord;
+  return p;
+}
+
 ParamSpec ParamSpec::openBelow() const {
   ParamSpec p = *this;
   p.loOpen = true;
@@ -102,10 +114,12 @@ std::string paramRange(const ParamSpec& p) {
     one.kind = ParamKind::Int;
     return "AxB, each " + paramRange(one);
   }
-  if (p.kind == ParamKind::Choice) {
+  if (p.kind == ParamKind::Choice || p.kind == ParamKind::Set) {
     std::string s;
     for (const std::string& c : p.choices) s += (s.empty() ? "" : ", ") + c;
-    return "one of " + s;
+    if (p.kind == ParamKind::Choice) return "one of " + s;
+    return "a list of " + s + " (comma- or '+'-separated), none" +
+           (p.allWord ? std::string(" or ") + p.allWord : std::string());
   }
   std::string s = p.hi >= double(INT_MAX) ? "at least " + paramText(p, p.lo)
                   : p.loOpen || p.hiOpen  ? (p.loOpen ? "(" : "[") + paramText(p, p.lo) + ", " +
@@ -121,6 +135,12 @@ std::string paramText(const ParamSpec& p, double v) {
            std::to_string((long long)std::fmod(v, kPairBase));
   if (p.kind == ParamKind::Choice && v >= 0 && v < double(p.choices.size()) && v == std::floor(v))
     return p.choices[size_t(v)];
+  if (p.kind == ParamKind::Set && v >= 0 && v <= p.hi && v == std::floor(v)) {
+    std::string s;
+    for (size_t i = 0; i < p.choices.size(); ++i)
+      if ((uint64_t(v) >> i) & 1) s += (s.empty() ? "" : "+") + p.choices[i];
+    return s.empty() ? "none" : s;
+  }
   if (p.kind != ParamKind::Real && std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e18)
     return std::to_string((long long)v);
   return shortest(v);
@@ -138,6 +158,10 @@ void checkParam(const ParamSpec& p, double v) {
     if (!(v >= 0 && v < double(p.choices.size()) && v == std::floor(v))) refuse(p, text);
     return;
   }
+  if (p.kind == ParamKind::Set) {
+    if (!(v >= 0 && v <= p.hi && v == std::floor(v))) refuse(p, text);
+    return;
+  }
   const bool below = p.loOpen ? !(v > p.lo) : !(v >= p.lo);
   const bool above = p.hiOpen ? !(v < p.hi) : !(v <= p.hi);
   const bool fraction = p.kind == ParamKind::Int && v != std::floor(v);
@@ -153,6 +177,24 @@ double parseParam(const ParamSpec& p, const std::string& text) {
     for (size_t i = 0; i < p.choices.size(); ++i)
       if (text == p.choices[i]) return double(i);
     refuse(p, text);
+  }
+  if (p.kind == ParamKind::Set) {
+    // Items separated by ',' or '+', each a choice; "none" alone; allWord for all.
+    if (text == "none") return 0;
+    if (p.allWord && text == p.allWord) return p.hi;
+    uint64_t mask = 0;
+    size_t start = 0;
+    for (;;) {
+      const size_t end = text.find_first_of(",+", start);
+      const std::string item = text.substr(start, end == std::string::npos ? end : end - start);
+      size_t i = 0;
+      while (i < p.choices.size() && item != p.choices[i]) ++i;
+      if (i == p.choices.size()) refuse(p, text);
+      mask |= uint64_t(1) << i;
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+    return double(mask);
   }
   double v = 0;
   if (p.kind == ParamKind::Pair) {

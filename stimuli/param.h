@@ -14,7 +14,9 @@
 namespace vr {
 
 // Pair: "AxB", two whole numbers in lo..hi each, carried as A * kPairBase + B.
-enum class ParamKind { Int, Real, Choice, Pair };
+// Set: a list of choices ("a,b" or "a+b"; "none"; allWord for all of them), carried as the
+// bit mask of the chosen indices (bit i: choices[i]).
+enum class ParamKind { Int, Real, Choice, Pair, Set };
 constexpr double kPairBase = 65536;
 
 struct ParamSpec {
@@ -25,7 +27,8 @@ struct ParamSpec {
   double lo = 0, hi = 0;  // Int, Real: the range, inclusive unless open
   bool loOpen = false, hiOpen = false;
   int multipleOf = 0;                // Int: values must be a multiple of it (0: any)
-  std::vector<std::string> choices;  // Choice: value i means choices[i]
+  std::vector<std::string> choices;  // Choice: value i means choices[i]; Set: bit i
+  const char* allWord = nullptr;     // Set: the word for every choice at once ("best")
   const char* shownRange = nullptr;  // the range as messages show it (nullptr: computed)
 
   // Modifiers for the tables: ParamSpec::integer(...).multiple(8).
@@ -35,6 +38,8 @@ struct ParamSpec {
   static ParamSpec choice(const char* name, const char* flag, std::vector<std::string> choices,
                           const char* help);
   static ParamSpec pair(const char* name, const char* flag, double lo, double hi, const char* help);
+  static ParamSpec set(const char* name, const char* flag, std::vector<std::string> choices,
+                       const char* allWord, const char* help);
   ParamSpec openBelow() const;
   ParamSpec openAbove() const;
   ParamSpec multiple(int m) const;
@@ -43,7 +48,8 @@ struct ParamSpec {
 
 // The range as messages show it: "0..255", "(0, 1e+06]", "at least 0", "one of surface, mip".
 std::string paramRange(const ParamSpec& p);
-// A value as text: integers in full, reals in their shortest form, choices by name.
+// A value as text: integers in full, reals in their shortest form, choices by name, sets as
+// their names joined by '+' ("none" when empty).
 std::string paramText(const ParamSpec& p, double v);
 // InputError "threshold=300 must be in 0..255 (--threshold)" unless v is allowed.
 void checkParam(const ParamSpec& p, double v);

@@ -21,7 +21,9 @@ void renderRow(const FrameSetup& fs, const WarpedVolume& warped, const ShadingTa
   PixelAccum px;
   auto visit = [&](int, int x, int z, int fx, int fz, bool kept) {
     if (!kept) return true;
-    const int density = sampleDensity(warped, x, row, z, fx, fz, fs.fmt.rayFracBits);
+    const int density = fs.fmt.has(kAccuracyVyFrac)
+                            ? windowDensityRows(windowAt(warped, x, row, z), fx, fz, fs.fmt)
+                            : sampleDensity(warped, x, row, z, fx, fz, fs.fmt.rayFracBits);
     shaded += shadeAndComposite(tables, px, density, [&](uint32_t& shade, float& gradMag) {
       sampleShade(warped, fs, tables, x, row, z, fx, fz, shade, gradMag);
     });

@@ -62,6 +62,16 @@ const std::vector<Param<Formats>>& formatsParamTable() {
       bindParam(
           P::integer("pv_slots", "--pv-slots", 1, 4, "Hardware: intersection slots per voxel"),
           &F::pvSlots),
+      // Options beyond the paper, in AccuracyOption's bit order (docs/architecture.md).
+      Param<F>{P::set("accuracy", "--accuracy", {"vyfrac", "grad"}, "best",
+                      "Hardware beyond the paper that reduces the error: vyfrac (the warp "
+                      "carries V_y's fraction, the shading interpolates across rows); best: all"),
+               [](const F& f) { return double(f.accuracy); },
+               [](F& f, double v) { f.accuracy = uint32_t(v); }},
+      bindParam(P::integer("vy_frac_bits", "--vy-frac-bits", 1, 8,
+                           "Hardware, --accuracy vyfrac: fraction bits of V_y carried with each "
+                           "voxel"),
+                &F::vyFracBits),
       // V_y is rowBits + 2 bits signed and is held in 16 bits.
       bindParam(P::integer("row_bits", nullptr, 0, 13,
                            "Hardware: warp row bits (0: the narrowest that holds the image)"),

@@ -19,6 +19,13 @@ namespace vr {
 // steps past it, on to its next voxel.
 enum class RayPeMode { today, paper };
 
+// Options beyond the paper that reduce the image error (docs/architecture.md, "Accuracy
+// options"), a bit each in Formats::accuracy; off by default (the paper's machine).
+// vyfrac: the warp array carries the top vyFracBits of V_y's fraction with each voxel to the
+// ray array, and the shading stage interpolates across rows (trilinear, not bilinear plus
+// the nearest row).
+enum AccuracyOption : uint32_t { kAccuracyVyFrac = 1u << 0, kAccuracyGrad = 1u << 1 };
+
 struct Formats {
   // Bits of a voxel coordinate (the memory incrementor's x, y, z; V_x and V_z in the ray
   // array). 0: the narrowest that holds the volume (8 for 256^3).
@@ -43,6 +50,11 @@ struct Formats {
   int rayRows = 40;
   int rayWidth = 0;
   RayPeMode rayPe = RayPeMode::today;
+  // Accuracy options (AccuracyOption bits; `--accuracy LIST`, `best` for all): none.
+  uint32_t accuracy = 0;
+  // vyfrac: fraction bits of V_y carried with each voxel (the accumulator's top ones).
+  int vyFracBits = 4;
+  bool has(AccuracyOption o) const { return (accuracy & o) != 0; }
 };
 
 // The formats' parameters: names (ray_frac_bits, ...), flags, ranges, help.

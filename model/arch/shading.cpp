@@ -55,6 +55,10 @@ ShadingWindow windowAt(const WarpedVolume& w, int x, int row, int z) {
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         win.v[dz + 1][dy + 1][dx + 1] = centre[dz * ps + dy * rs + dx];
+  if (!w.frac.empty())
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        win.f[dz + 1][dy + 1] = w.frac[w.fracIndex(row + dy, z + dz)];
   return win;
 }
 
@@ -68,6 +72,52 @@ int windowDensity(const ShadingWindow& win, int fx, int fz, int fracBits) {
   const int64_t b = int64_t(win.v[iz][1][1]) * (one - wx) + int64_t(win.v[iz][1][ix]) * wx;
   const int64_t sum = a * (one - wz) + b * wz;  // 2 fracBits fraction bits
   const int shift = 2 * fracBits - kDensityFracBits;
+  if (shift <= 0) return int(sum << -shift);
+  return int((sum + (int64_t(1) << (shift - 1))) >> shift);
+}
+
+namespace {
+
+// vyfrac: the offset of a voxel from its row's centre in units of 2^-k row, in
+// [-2^(k-1), 2^(k-1)), from its V_f (the fraction truncated to k bits, less 1/2).
+inline int rowOffset(uint8_t vf, int k) { return int(vf) - (1 << (k - 1)); }
+
+// vyfrac: in plane iz of the window, where the sample's row (its centre) lies between the
+// voxel of its row and the next one beyond it: that row's index in the window (0 or 2) and
+// its weight, F fraction bits. The two voxels lie at r + d_1 and r -+ 1 + d_other: linear
+// interpolation at r weights the other by |d_1| / (|d_1| + 1 -+ d_other) (a divider).
+struct RowBlend {
+  int other = 0;
+  int64_t w = 0;
+};
+inline RowBlend rowBlend(const ShadingWindow& win, int iz, int k, int F) {
+  const int d = rowOffset(win.f[iz][1], k), one = 1 << k;
+  RowBlend b;
+  if (d == 0) return b;
+  b.other = d > 0 ? 0 : 2;
+  const int a = std::abs(d);
+  const int far = d > 0 ? one - rowOffset(win.f[iz][0], k) : one + rowOffset(win.f[iz][2], k);
+  b.w = ((int64_t(a) << F) + (a + far) / 2) / (a + far);
+  return b;
+}
+
+// The value of window column ix of plane iz at the sample's row, F fraction bits.
+inline int64_t atRow(const ShadingWindow& win, int iz, int ix, const RowBlend& b, int F) {
+  return int64_t(win.v[iz][1][ix]) * ((int64_t(1) << F) - b.w) +
+         int64_t(win.v[iz][b.other][ix]) * b.w;
+}
+
+}  // namespace
+
+int windowDensityRows(const ShadingWindow& win, int fx, int fz, const ResolvedFormats& fmt) {
+  const int F = fmt.rayFracBits, k = fmt.vyFracBits, one = 1 << F;
+  const int ix = fx >= 0 ? 2 : 0, iz = fz >= 0 ? 2 : 0;
+  const int64_t wx = std::abs(fx), wz = std::abs(fz);
+  const RowBlend b1 = rowBlend(win, 1, k, F), bz = rowBlend(win, iz, k, F);
+  const int64_t a = atRow(win, 1, 1, b1, F) * (one - wx) + atRow(win, 1, ix, b1, F) * wx;
+  const int64_t c = atRow(win, iz, 1, bz, F) * (one - wx) + atRow(win, iz, ix, bz, F) * wx;
+  const int64_t sum = a * (one - wz) + c * wz;  // 3 F fraction bits
+  const int shift = 3 * F - kDensityFracBits;
   if (shift <= 0) return int(sum << -shift);
   return int((sum + (int64_t(1) << (shift - 1))) >> shift);
 }
@@ -91,10 +141,41 @@ void windowShade(const ShadingWindow& win, const FrameSetup& fs, const ShadingTa
   auto rowDiff = [&](int iz, int ix) { return int64_t(v[iz][2][ix] - v[iz][0][ix]); };
   const int64_t rowInterp = (rowDiff(1, 1) * (one - wx) + rowDiff(1, sx) * wx) * (one - wz) +
                             (rowDiff(sz, 1) * (one - wx) + rowDiff(sz, sx) * wx) * wz;
-  const int64_t colInterp =
+  int64_t colInterp =
       int64_t(v[1][1][2] - v[1][1][0]) * (one - wz) + int64_t(v[sz][1][2] - v[sz][1][0]) * wz;
-  const int64_t planeInterp =
+  int64_t planeInterp =
       int64_t(v[2][1][1] - v[0][1][1]) * (one - wx) + int64_t(v[2][1][sx] - v[0][1][sx]) * wx;
+  if (fs.fmt.accuracy & (kAccuracyVyFrac | kAccuracyGrad)) {
+    // The column and plane differences of the values at the sample's row (vyfrac: each
+    // plane's voxels moved to the row by rowBlend; F fraction bits).
+    const int k = fs.fmt.vyFracBits;
+    const bool vyfrac = fs.fmt.has(kAccuracyVyFrac);
+    RowBlend b[3];
+    if (vyfrac)
+      for (int iz = 0; iz < 3; ++iz) b[iz] = rowBlend(win, iz, k, F);
+    auto u = [&](int iz, int ix) {
+      return vyfrac ? atRow(win, iz, ix, b[iz], F) : int64_t(v[iz][1][ix]) << F;
+    };
+    // grad: each central difference (at the voxel) blended along its own axis with the
+    // one-sided difference towards the sample (half a voxel on), by the sample's fraction:
+    // (1 - |f|) D(x) + |f| 2 (v(x + s) - v(x)), the derivative at about x + f/2 where the
+    // window has no D(x + s) (it would need a fourth column or plane).
+    auto along = [&](int64_t central, int64_t half, int64_t w) {
+      if (!fs.fmt.has(kAccuracyGrad)) return central;
+      return (central * (one - w) + 2 * half * w) >> F;
+    };
+    const int64_t ssx = fx >= 0 ? 1 : -1, ssz = fz >= 0 ? 1 : -1;
+    auto colAt = [&](int iz) {
+      return along(u(iz, 2) - u(iz, 0), ssx * (u(iz, sx) - u(iz, 1)), wx);
+    };
+    auto planeAt = [&](int ix) {
+      return along(u(2, ix) - u(0, ix), ssz * (u(sz, ix) - u(1, ix)), wz);
+    };
+    const int64_t c = colAt(1) * (one - wz) + colAt(sz) * wz;
+    const int64_t pl = planeAt(1) * (one - wx) + planeAt(sx) * wx;
+    colInterp = (c + (int64_t(1) << (F - 1))) >> F;
+    planeInterp = (pl + (int64_t(1) << (F - 1))) >> F;
+  }
   // To 16 times the difference, rounded (4 of the 2F or F fraction bits are kept).
   const int64_t dRow = (rowInterp * 16 + (int64_t(1) << (2 * F - 1))) >> (2 * F);
   const int64_t dCol = (colInterp * 16 + (int64_t(1) << (F - 1))) >> F;

@@ -51,8 +51,11 @@ void sampleShade(const WarpedVolume& w, const FrameSetup& fs, const ShadingTable
 // The 3x3x3 window of warped voxels around a sample's voxel, v[dz][dy][dx] with the centre at
 // v[1][1][1]: planes z-1, z, z+1 (the stream's V_c, V_b, V_a), rows row-1..row+1 (the
 // neighbouring ray-array rows), columns x-1..x+1 (the stream's neighbours). 0 outside.
+// With vyfrac, f[dz][dy] is V_f of the window's rows in its planes (warpFraction: the same
+// for the three columns of a plane row, so the centre column's); unused without.
 struct ShadingWindow {
   uint8_t v[3][3][3] = {};
+  uint8_t f[3][3] = {};
 };
 
 // The same window read from a warped volume.
@@ -61,6 +64,14 @@ ShadingWindow windowAt(const WarpedVolume& w, int x, int row, int z);
 // sampleDensity and sampleShade from the window alone: what the clocked shading pipeline
 // computes (bit-identical to the warped-volume forms).
 int windowDensity(const ShadingWindow& win, int fx, int fz, int fracBits);
+// vyfrac: the density interpolated across rows too (trilinear): in each plane the sample's
+// row lies between the voxel of its row and the one beyond it, each at its V_f offset.
+int windowDensityRows(const ShadingWindow& win, int fx, int fz, const ResolvedFormats& fmt);
+// The density as the formats say: windowDensity, or windowDensityRows with vyfrac.
+inline int windowDensityFor(const ShadingWindow& win, int fx, int fz, const ResolvedFormats& fmt) {
+  return fmt.has(kAccuracyVyFrac) ? windowDensityRows(win, fx, fz, fmt)
+                                  : windowDensity(win, fx, fz, fmt.rayFracBits);
+}
 void windowShade(const ShadingWindow& win, const FrameSetup& fs, const ShadingTables& t, int fx,
                  int fz, uint32_t& shade, float& gradMag);
 

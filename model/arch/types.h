@@ -8,13 +8,15 @@
 
 namespace vr {
 
-// A warp PE's registers: the voxel V_a and its target row V_y, and whether it holds one.
+// A warp PE's registers: the voxel V_a and its target row V_y, and whether it holds one;
+// with the accuracy option vyfrac also V_y's top fraction bits V_f (0 without it).
 struct WarpVoxel {
   uint8_t va = 0;
   int16_t vy = 0;
   bool valid = false;
+  uint8_t vf = 0;
   bool operator==(const WarpVoxel& o) const {
-    return valid == o.valid && (!valid || (va == o.va && vy == o.vy));
+    return valid == o.valid && (!valid || (va == o.va && vy == o.vy && vf == o.vf));
   }
   bool operator!=(const WarpVoxel& o) const { return !(*this == o); }
 };
@@ -42,10 +44,12 @@ constexpr int kMaxPvSlots = 4;
 
 // What moves one ray PE per clock along a row of the ray array: the voxel of the current
 // plane V_a and of the two before it V_b, V_c, its column V_x and plane V_z, and the
-// intersection slots pv1, pv2 (, ...) that the rays fill.
+// intersection slots pv1, pv2 (, ...) that the rays fill. With the accuracy option vyfrac
+// also each voxel's V_f (F_a, F_b, F_c: the warp's V_y fraction; 0 without).
 struct RayStreamSlot {
   bool valid = false;
   uint8_t va = 0, vb = 0, vc = 0;
+  uint8_t fa = 0, fb = 0, fc = 0;
   uint16_t vx = 0, vz = 0;
   Intersection pv[kMaxPvSlots];
   // Every field, valid or not: an invalid slot still carries voxels (the ring's fill lap),
@@ -53,6 +57,7 @@ struct RayStreamSlot {
   bool operator==(const RayStreamSlot& o) const {
     if (valid != o.valid) return false;
     if (va != o.va || vb != o.vb || vc != o.vc || vx != o.vx || vz != o.vz) return false;
+    if (fa != o.fa || fb != o.fb || fc != o.fc) return false;
     for (int s = 0; s < kMaxPvSlots; ++s)
       if (pv[s] != o.pv[s]) return false;
     return true;
@@ -70,7 +75,8 @@ struct RayRegs {
 };
 
 inline std::ostream& operator<<(std::ostream& s, const WarpVoxel& v) {
-  return s << "{va=" << int(v.va) << " vy=" << v.vy << " valid=" << v.valid << "}";
+  return s << "{va=" << int(v.va) << " vy=" << v.vy << " vf=" << int(v.vf) << " valid=" << v.valid
+           << "}";
 }
 inline std::ostream& operator<<(std::ostream& s, const WarpCompare& c) {
   return s << "{eq=" << c.eq << " gt=" << c.gt << " lt=" << c.lt << "}";
@@ -82,6 +88,7 @@ inline std::ostream& operator<<(std::ostream& s, const Intersection& i) {
 inline std::ostream& operator<<(std::ostream& s, const RayStreamSlot& t) {
   s << "{valid=" << t.valid << " va=" << int(t.va) << " vb=" << int(t.vb) << " vc=" << int(t.vc)
     << " vx=" << t.vx << " vz=" << t.vz;
+  if (t.fa | t.fb | t.fc) s << " fa=" << int(t.fa) << " fb=" << int(t.fb) << " fc=" << int(t.fc);
   for (int k = 0; k < kMaxPvSlots; ++k) s << " pv" << k + 1 << "=" << t.pv[k];
   return s << "}";
 }

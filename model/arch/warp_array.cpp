@@ -64,7 +64,8 @@ void warpColumnByStages(const FrameSetup& fs, int z, const uint8_t* column, uint
       ++counters.voxelsCropped;
       continue;
     }
-    stage[entry] = WarpVoxel{column[y], int16_t(warpTarget(fs, y, z)), true};
+    stage[entry] =
+        WarpVoxel{column[y], int16_t(warpTarget(fs, y, z)), true, warpFraction(fs, y, z)};
   }
   // Shift through the stages; a voxel pushed off the top or bottom row is cropped.
   for (int s = 0; s < fs.warpStages; ++s) {
@@ -94,7 +95,7 @@ void warpStageSources(const FrameSetup& fs, int z, std::vector<int>& sources) {
   for (int y = 0; y < ly; ++y) {
     const int entry = y + fs.entryOffset;
     if (entry < 0 || entry >= rows) continue;
-    stage[entry] = WarpVoxel{0, int16_t(warpTarget(fs, y, z)), true};
+    stage[entry] = WarpVoxel{0, int16_t(warpTarget(fs, y, z)), true, warpFraction(fs, y, z)};
     src[entry] = y;
   }
   std::copy(src.begin(), src.end(), sources.begin());
@@ -131,6 +132,11 @@ void warpVolume(const FrameSetup& fs, const LimitedVolume& vol, WarpedVolume& w,
   w.rows = fs.height;
   w.lz = lz;
   w.voxels.resize(size_t(lx + 2) * (w.rows + 2) * (lz + 2));
+  const bool vyfrac = fs.fmt.has(kAccuracyVyFrac);
+  if (vyfrac)
+    w.frac.assign(size_t(w.rows + 2) * (lz + 2), warpEmptyFraction(fs.fmt));
+  else
+    w.frac.clear();
   if (threads < 1) threads = 1;
   std::vector<WarpCounters> perThread(threads);
   auto zeroRow = [&](int row, int z) { std::memset(&w.voxels[w.index(-1, row, z)], 0, lx + 2); };
@@ -149,6 +155,7 @@ void warpVolume(const FrameSetup& fs, const LimitedVolume& vol, WarpedVolume& w,
           std::memcpy(dst + 1, &vol.voxels[(size_t(z) * ly + source[r]) * lx], lx);
         else
           std::memset(dst + 1, 0, lx);
+        if (vyfrac && source[r] >= 0) w.frac[w.fracIndex(r, z)] = warpFraction(fs, source[r], z);
       }
       perThread[t].voxelsIn += column.voxelsIn * lx;
       perThread[t].voxelsDropped += column.voxelsDropped * lx;

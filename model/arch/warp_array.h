@@ -76,13 +76,32 @@ inline int warpTarget(const FrameSetup& fs, int y, int z) {
   return int((fs.warpStart[y] + int64_t(z) * fs.warpInc) >> fs.fmt.warpFracBits);
 }
 
+// The accuracy option vyfrac: V_f, the top vyFracBits of the fraction of V_y(y', z'), which
+// travels with the voxel (0 without the option). The voxel lies (2 V_f + 1 - 2^k) / 2^(k+1)
+// of a row from the centre of the row it lands in (k = vyFracBits; V_y's +1/2 bias makes
+// the fraction's midpoint the row's centre).
+inline uint8_t warpFraction(const FrameSetup& fs, int y, int z) {
+  if (!fs.fmt.has(kAccuracyVyFrac)) return 0;
+  const int64_t acc = fs.warpStart[y] + int64_t(z) * fs.warpInc;
+  const int k = fs.fmt.vyFracBits, F = fs.fmt.warpFracBits;
+  const int64_t top = k <= F ? acc >> (F - k) : acc * (int64_t(1) << (k - F));
+  return uint8_t(top & ((1 << k) - 1));
+}
+// V_f of a row no voxel reached (and of the border): the row's centre, as near as k bits go.
+inline uint8_t warpEmptyFraction(const ResolvedFormats& f) {
+  return uint8_t(1u << (f.vyFracBits - 1));
+}
+
 // A warped volume: for each plane z', each row, each column x', what the warp array delivers
 // to the ray array. It keeps a border of one zero voxel on every side, so that the shading
 // window of any voxel inside reads without a bounds check: at() takes x in -1..lx,
-// row in -1..rows, z in -1..lz.
+// row in -1..rows, z in -1..lz. With vyfrac, frac holds each row's V_f per plane (the same
+// for every column of a plane, which shifts alike), with the same border.
 struct WarpedVolume {
   int lx = 0, rows = 0, lz = 0;
   std::vector<uint8_t> voxels;  // (lz + 2) x (rows + 2) x (lx + 2)
+  std::vector<uint8_t> frac;    // vyfrac: (lz + 2) x (rows + 2); empty without
+  size_t fracIndex(int row, int z) const { return size_t(z + 1) * (rows + 2) + (row + 1); }
   size_t index(int x, int row, int z) const {
     return (size_t(z + 1) * (rows + 2) + (row + 1)) * (lx + 2) + (x + 1);
   }

@@ -31,6 +31,14 @@ void computeFrameSetup(FrameContext& ctx, const ViewDecomposition& view,
   ctx.planeCounts.assign(ctx.lz, WarpCounters{});
   for (int z = 0; z < ctx.lz; ++z)
     warpPlaneMap(ctx.fs, z, &ctx.planeSource[size_t(z) * ctx.height], ctx.planeCounts[z]);
+  ctx.planeFrac.clear();
+  if (ctx.fs.fmt.has(kAccuracyVyFrac)) {
+    ctx.planeFrac.assign(ctx.planeSource.size(), warpEmptyFraction(ctx.fs.fmt));
+    for (int z = 0; z < ctx.lz; ++z)
+      for (int r = 0; r < ctx.height; ++r)
+        if (const int y = ctx.sourceOfRow(z)[r]; y >= 0)
+          ctx.planeFrac[size_t(z) * ctx.height + r] = warpFraction(ctx.fs, y, z);
+  }
   // The memory's read band of each pass and plane: every source row whose target lies in
   // the pass's stream rows (losers of a collision too), or the whole column when a pass
   // streams every row.

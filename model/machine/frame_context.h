@@ -78,6 +78,10 @@ struct FrameContext {
   std::vector<int> planeSource;  // lz x height
   std::vector<WarpCounters> planeCounts;
   const int* sourceOfRow(int z) const { return &planeSource[size_t(z) * height]; }
+  // vyfrac: the V_f each warp row's voxel carries (warpFraction), lz x height; empty without.
+  std::vector<uint8_t> planeFrac;
+  const uint8_t* fracOfRow(int z) const { return &planeFrac[size_t(z) * height]; }
+  bool vyfrac() const { return !planeFrac.empty(); }
   // Per pass and plane: the source rows [first, last] the memory reads for the pass's
   // stream rows (last < first: none).
   struct Band {

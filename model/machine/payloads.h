@@ -41,7 +41,8 @@ struct ShadeJob {
   ShadingWindow window;
   bool operator==(const ShadeJob& o) const {
     return pixel == o.pixel && row == o.row && fx == o.fx && fz == o.fz &&
-           std::memcmp(window.v, o.window.v, sizeof window.v) == 0;
+           std::memcmp(window.v, o.window.v, sizeof window.v) == 0 &&
+           std::memcmp(window.f, o.window.f, sizeof window.f) == 0;
   }
 };
 

@@ -29,6 +29,8 @@ RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArra
     c.va.assign(rows, 0);
     c.vb.assign(rows, 0);
     c.vc.assign(rows, 0);
+    if (ctx.formats.has(kAccuracyVyFrac))
+      for (std::vector<uint8_t>* f : {&c.fa, &c.fb, &c.fc}) f->assign(rows, 0);
   }
   datapath_ = makeDatapath(s_);
   datapath.bind(dynamic_cast<RayDatapathIf&>(*datapath_));
@@ -43,6 +45,10 @@ void RayArray::beginFrame() {
   // Enough planes of delay line that a slot's window is still there when it leaves PE 0.
   s_.ringPlanes = 3 + (s_.cols + 3 + ctx_.lx - 1) / ctx_.lx + 1;
   s_.planes.assign(size_t(s_.ringPlanes) * ctx_.lx * s_.rows, 0);
+  if (ctx_.vyfrac())
+    s_.planeFrac.assign(s_.planes.size(), warpEmptyFraction(ctx_.fs.fmt));
+  else
+    s_.planeFrac.clear();
   datapath->beginFrame();
 }
 
@@ -69,6 +75,15 @@ void RayArray::storeColumn(const ColumnRef& c) {
   for (int y = 0; y < s_.rows; ++y) {
     const int row = first + y;
     dst[y] = row >= 0 && row < ctx_.height ? src[row] : 0;
+  }
+  // vyfrac: the voxels' V_f beside them.
+  if (const uint8_t* fsrc = warp_.columnFrac(c.slot)) {
+    uint8_t* fdst = &s_.planeFrac[(size_t(c.z % s_.ringPlanes) * ctx_.lx + c.x) * s_.rows];
+    const uint8_t empty = warpEmptyFraction(ctx_.fs.fmt);
+    for (int y = 0; y < s_.rows; ++y) {
+      const int row = first + y;
+      fdst[y] = row >= 0 && row < ctx_.height ? fsrc[row] : empty;
+    }
   }
 }
 
@@ -190,6 +205,15 @@ void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b
       job.fz = h.pv[i].fz;
       for (int dy = 0; dy < 3; ++dy) {
         const int row = int(h.row) + dy - 1;
+        if (!c.fa.empty()) {
+          // vyfrac: the rows' V_f, from the slot's own column (every column of a plane
+          // row carries the same).
+          const bool in = row >= 0 && row < s_.rows;
+          const uint8_t empty = warpEmptyFraction(ctx_.fs.fmt);
+          job.window.f[0][dy] = in ? c.fc[row] : empty;
+          job.window.f[1][dy] = in ? c.fb[row] : empty;
+          job.window.f[2][dy] = in ? c.fa[row] : empty;
+        }
         if (row < 0 || row >= s_.rows) continue;
         for (int dx = 0; dx < 3; ++dx) {
           const RayExit* col = side[dx];

@@ -15,6 +15,16 @@ void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst) const {
     std::memcpy(dst.data(), &planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows], rows);
 }
 
+void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst,
+                          std::vector<uint8_t>& fdst) const {
+  copyPlane(z, x, dst);
+  if (planeFrac.empty()) return;
+  if (z < 0 || z >= ctx.lz)
+    std::fill(fdst.begin(), fdst.end(), 0);
+  else
+    std::memcpy(fdst.data(), &planeFrac[(size_t(z % ringPlanes) * ctx.lx + x) * rows], rows);
+}
+
 RayStreamSlot RayStream::enteringSlot(const RayEntry& e, int y) const {
   RayStreamSlot s;
   s.valid = e.z >= 0;  // the ring's fill lap carries plane 0 as V_a and nothing to compare
@@ -23,6 +33,11 @@ RayStreamSlot RayStream::enteringSlot(const RayEntry& e, int y) const {
   s.va = delayed(e.z + 1, e.x, y);
   s.vb = delayed(e.z, e.x, y);
   s.vc = delayed(e.z - 1, e.x, y);
+  if (!planeFrac.empty()) {
+    s.fa = delayedFrac(e.z + 1, e.x, y);
+    s.fb = delayedFrac(e.z, e.x, y);
+    s.fc = delayedFrac(e.z - 1, e.x, y);
+  }
   return s;
 }
 
@@ -184,9 +199,9 @@ void RayDatapathCycle::enter(RayEntry& e) {
 
 // The three planes of the slot's column, whole rows at a time from the delay lines.
 void RayDatapathCycle::leave(const RayEntry& e, RayExit& c) {
-  s_.copyPlane(e.z + 1, e.x, c.va);
-  s_.copyPlane(e.z, e.x, c.vb);
-  s_.copyPlane(e.z - 1, e.x, c.vc);
+  s_.copyPlane(e.z + 1, e.x, c.va, c.fa);
+  s_.copyPlane(e.z, e.x, c.vb, c.fb);
+  s_.copyPlane(e.z - 1, e.x, c.vc, c.fc);
   c.hits = e.hits;
 }
 
@@ -248,6 +263,8 @@ void RayDatapathRtl::enter(RayEntry& e) {
       s = s_.enteringSlot(e, y);
       s.vb = left.va;
       s.vc = left.vb;
+      s.fb = left.fa;
+      s.fc = left.fb;
     }
     pe_in[y].write(s);
   }
@@ -259,6 +276,11 @@ void RayDatapathRtl::leave(const RayEntry&, RayExit& c) {
     c.va[y] = s.va;
     c.vb[y] = s.vb;
     c.vc[y] = s.vc;
+    if (!c.fa.empty()) {
+      c.fa[y] = s.fa;
+      c.fb[y] = s.fb;
+      c.fc[y] = s.fc;
+    }
     if (!s.pv[0].valid) continue;
     RayRowHit h;
     h.row = uint16_t(y);

@@ -44,6 +44,7 @@ struct RayExit {
   bool valid = false;
   int pass = 0, x = 0, z = 0;
   std::vector<uint8_t> va, vb, vc;
+  std::vector<uint8_t> fa, fb, fc;  // vyfrac: their V_f (empty without)
   std::vector<RayRowHit> hits;
 };
 
@@ -55,6 +56,7 @@ struct RayStream {
   int pass = 0;
   // The plane delay lines: ringPlanes planes x lx columns x rows.
   std::vector<uint8_t> planes;
+  std::vector<uint8_t> planeFrac;  // vyfrac: the voxels' V_f, the same layout (empty without)
   int ringPlanes = 3;
   std::vector<RayEntry> entered;  // entered at edge t: [t % (cols + 1)]
 
@@ -67,8 +69,16 @@ struct RayStream {
     if (z < 0 || z >= ctx.lz) return 0;
     return planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows + row];
   }
-  // Every row of plane z at column x into dst (zeros outside the volume).
+  // V_f of voxel (x, row) of plane z (vyfrac; 0 outside the volume, as a bubble carries:
+  // the plane's voxels are all 0 there, so no weight can matter).
+  uint8_t delayedFrac(int z, int x, int row) const {
+    if (z < 0 || z >= ctx.lz) return 0;
+    return planeFrac[(size_t(z % ringPlanes) * ctx.lx + x) * rows + row];
+  }
+  // Every row of plane z at column x into dst (zeros outside the volume); with vyfrac their
+  // V_f into fdst too.
   void copyPlane(int z, int x, std::vector<uint8_t>& dst) const;
+  void copyPlane(int z, int x, std::vector<uint8_t>& dst, std::vector<uint8_t>& fdst) const;
   // The slot as it enters row y: column, plane, V_a, V_b, V_c, no intersections yet.
   RayStreamSlot enteringSlot(const RayEntry& e, int y) const;
   // The DSP's word for PE x of stream row y in a pass (an idle PE past the image's last

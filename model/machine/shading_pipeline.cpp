@@ -27,7 +27,7 @@ void ShadingPipeline::shade(const ShadeJob& job) {
   PixelAccum& px = screen_.at(job.pixel, job.row);
   if (px.done) return;
   const ShadingTables& t = ctx_.tables;
-  const int density = windowDensity(job.window, job.fx, job.fz, ctx_.fs.fmt.rayFracBits);
+  const int density = windowDensityFor(job.window, job.fx, job.fz, ctx_.fs.fmt);
   ctx_.stats.samplesShaded += shadeAndComposite(t, px, density, [&](uint32_t& s, float& gradMag) {
     windowShade(job.window, ctx_.fs, t, job.fx, job.fz, s, gradMag);
   });

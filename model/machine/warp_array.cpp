@@ -23,6 +23,7 @@ WarpArray::WarpArray(const sc_module_name& name, FrameContext& ctx,
   ring_.entries.resize(size_t(stages) + 1);
   poolSlots_ = ctx.config.fifoDepth + stages + 3;  // the FIFO after it, plus two
   pool_.assign(size_t(poolSlots_) * rows, 0);
+  if (ctx.formats.has(kAccuracyVyFrac)) poolFrac_.assign(pool_.size(), 0);
   datapath_ = makeDatapath(ring_);
   datapath.bind(dynamic_cast<WarpDatapathIf&>(*datapath_));
   SC_METHOD(clock);
@@ -39,7 +40,8 @@ void WarpArray::clock() {
   if (e.valid) {
     const int slot = poolNext_;
     poolNext_ = (poolNext_ + 1) % poolSlots_;
-    datapath->leave(e, &pool_[size_t(slot) * rows_]);
+    datapath->leave(e, &pool_[size_t(slot) * rows_],
+                    poolFrac_.empty() ? nullptr : &poolFrac_[size_t(slot) * rows_]);
     if (e.ref.pass == 0) {
       const WarpCounters& c = ctx_.planeCounts[e.ref.z];
       ctx_.stats.voxelsIn += c.voxelsIn;

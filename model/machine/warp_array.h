@@ -36,6 +36,10 @@ class WarpArray : public sc_core::sc_module {
   int rows() const { return rows_; }
   // The rotated column of a ColumnRef from `out` (rows voxels).
   const uint8_t* column(int slot) const { return &pool_[size_t(slot) * rows_]; }
+  // vyfrac: their V_f (rows values); nullptr without.
+  const uint8_t* columnFrac(int slot) const {
+    return poolFrac_.empty() ? nullptr : &poolFrac_[size_t(slot) * rows_];
+  }
   // PE (stage, row)'s register after the last rising edge.
   WarpVoxel registerAt(int stage, int row) { return datapath->registerAt(stage, row); }
   WarpArrayRtl* pes() { return datapath->pes(); }
@@ -51,7 +55,7 @@ class WarpArray : public sc_core::sc_module {
   int inFlight_ = 0;
   WarpRing ring_;
   std::unique_ptr<sc_core::sc_module> datapath_;
-  std::vector<uint8_t> pool_;
+  std::vector<uint8_t> pool_, poolFrac_;
   int poolSlots_ = 0, poolNext_ = 0;
 };
 

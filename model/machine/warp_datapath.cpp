@@ -1,6 +1,8 @@
 // The warp array's data paths: the closed form (cycle) and the per-PE modules (rtl).
 #include "model/machine/warp_datapath.h"
 
+#include <algorithm>
+
 namespace vr::machine {
 
 using namespace sc_core;
@@ -10,9 +12,10 @@ WarpDatapathCycle::WarpDatapathCycle(const sc_module_name& name, const FrameCont
     : sc_module(name), clk("clk"), ctx_(ctx), ring_(ring), rows_(rows) {}
 
 // Rotate the column by its plane's row map.
-void WarpDatapathCycle::leave(const WarpEntry& e, uint8_t* dst) {
+void WarpDatapathCycle::leave(const WarpEntry& e, uint8_t* dst, uint8_t* frac) {
   const int* src = ctx_.sourceOfRow(e.ref.z);
   for (int r = 0; r < rows_; ++r) dst[r] = src[r] >= 0 ? e.voxels[src[r]] : 0;
+  if (frac) std::copy_n(ctx_.fracOfRow(e.ref.z), rows_, frac);
 }
 
 const std::vector<int>& WarpDatapathCycle::stageSources(int z) {
@@ -36,7 +39,8 @@ WarpVoxel WarpDatapathCycle::registerAt(int stage, int row) {
   if (!e.valid) return WarpVoxel{};
   const int src = stageSources(e.ref.z)[size_t(stage + 1) * rows_ + row];
   if (src < 0) return WarpVoxel{};
-  return WarpVoxel{e.voxels[src], int16_t(warpTarget(ctx_.fs, src, e.ref.z)), true};
+  return WarpVoxel{e.voxels[src], int16_t(warpTarget(ctx_.fs, src, e.ref.z)), true,
+                   warpFraction(ctx_.fs, src, e.ref.z)};
 }
 
 WarpDatapathRtl::WarpDatapathRtl(const sc_module_name& name, const FrameContext& ctx, int stages,
@@ -50,10 +54,12 @@ WarpDatapathRtl::WarpDatapathRtl(const sc_module_name& name, const FrameContext&
   out(pe_out);
 }
 
-void WarpDatapathRtl::leave(const WarpEntry&, uint8_t* dst) {
+void WarpDatapathRtl::leave(const WarpEntry&, uint8_t* dst, uint8_t* frac) {
+  const uint8_t empty = warpEmptyFraction(ctx_.fs.fmt);
   for (int r = 0; r < rows_; ++r) {
     const WarpVoxel v = pe_out[r].read();
     dst[r] = v.valid ? v.va : 0;
+    if (frac) frac[r] = v.valid ? v.vf : empty;
   }
 }
 
@@ -63,7 +69,8 @@ void WarpDatapathRtl::enter(const WarpEntry& e) {
   for (int r = 0; r < rows_; ++r) {
     const int y = r - ctx_.fs.entryOffset;
     if (e.valid && y >= 0 && y < ctx_.ly)
-      pe_in[r].write(WarpVoxel{e.voxels[y], int16_t(warpTarget(ctx_.fs, y, e.ref.z)), true});
+      pe_in[r].write(WarpVoxel{e.voxels[y], int16_t(warpTarget(ctx_.fs, y, e.ref.z)), true,
+                               warpFraction(ctx_.fs, y, e.ref.z)});
     else
       pe_in[r].write(WarpVoxel{});
   }

@@ -39,8 +39,9 @@ struct WarpRing {
 class WarpDatapathIf : public virtual sc_core::sc_interface {
  public:
   // At this edge: the column that entered stages + 1 edges ago leaves into dst (rows voxels,
-  // 0 where no voxel arrived), and `entering` (valid or a bubble) enters.
-  virtual void leave(const WarpEntry& leaving, uint8_t* dst) = 0;
+  // 0 where no voxel arrived) and, with vyfrac, their V_f into frac (warpEmptyFraction
+  // where none arrived; nullptr without), and `entering` (valid or a bubble) enters.
+  virtual void leave(const WarpEntry& leaving, uint8_t* dst, uint8_t* frac) = 0;
   virtual void enter(const WarpEntry& entering) = 0;
   // PE (stage, row)'s register after the last rising edge.
   virtual WarpVoxel registerAt(int stage, int row) = 0;
@@ -56,7 +57,7 @@ class WarpDatapathCycle : public sc_core::sc_module, public WarpDatapathIf {
   sc_core::sc_in<bool> clk;  // unused: the control's edge is this data path's edge
   WarpDatapathCycle(const sc_core::sc_module_name& name, const FrameContext& ctx,
                     const WarpRing& ring, int stages, int rows);
-  void leave(const WarpEntry& leaving, uint8_t* dst) override;
+  void leave(const WarpEntry& leaving, uint8_t* dst, uint8_t* frac) override;
   void enter(const WarpEntry&) override {}
   WarpVoxel registerAt(int stage, int row) override;
 
@@ -74,7 +75,7 @@ class WarpDatapathRtl : public WarpArrayRtl, public WarpDatapathIf {
  public:
   WarpDatapathRtl(const sc_core::sc_module_name& name, const FrameContext& ctx, int stages,
                   int rows, const ResolvedFormats& fmt);
-  void leave(const WarpEntry& leaving, uint8_t* dst) override;
+  void leave(const WarpEntry& leaving, uint8_t* dst, uint8_t* frac) override;
   void enter(const WarpEntry& entering) override;
   WarpVoxel registerAt(int stage, int row) override { return peAt(stage, row).v.read(); }
   WarpArrayRtl* pes() override { return this; }

@@ -252,7 +252,7 @@ struct CompareArgs {
   std::string volume, out, engine = "arch", reference = "golden";
   int views = 200;
   std::vector<double> tf;
-  Settings settings;  // mode, threshold, image_size (tb/cli/params.h)
+  Settings settings;  // mode, threshold, image_size, the formats (tb/cli/params.h)
 };
 
 // Render many views with two engines; one CSV row a view, a summary on stdout.
@@ -278,7 +278,7 @@ int runCompare(const CompareArgs& a) {
   uint64_t dropped = 0, lost = 0;
   auto views = coverageViews(a.views);
   for (auto [t, ph] : views) {
-    ViewError e = compareView(vol, t, ph, p, test, ref);
+    ViewError e = compareView(vol, t, ph, p, test, ref, a.settings.formats);
     uint64_t d = e.testStats.value("voxels_dropped", uint64_t(0));
     uint64_t l = e.testStats.value("samples_lost", uint64_t(0));
     csv << t << "," << ph << "," << e.range << "," << e.rmse << "," << e.maxError << "," << e.psnr
@@ -387,7 +387,8 @@ int runCli(int argc, char** argv) {
                    "boundary")
       ->capture_default_str();
   ParamOptions compareParams;
-  compareParams.add(compare, {"mode", "threshold", "image_size"});
+  compareParams.add(compare, {"mode", "threshold", "image_size", "ray_frac_bits", "warp_frac_bits",
+                              "pv_slots", "ray_pe", "accuracy", "vy_frac_bits"});
   compare->add_option("--tf", ca.tf, "Composite transfer function LO,HI,ALPHA")->delimiter(',');
   compare->add_option("--out", ca.out, "Per-view CSV")->required();
 
