@@ -192,3 +192,27 @@ TEST_CASE("cost: chips round up, bad sizes are refused", "[cost]") {
   bad.utilisation = -1;
   CHECK_THROWS_AS(arrayCost(f, 256, 384, 384, 40, RayPeKind::paper, bad), InputError);
 }
+
+// The accuracy options' hardware (accuracyExtras): vyfrac's V_f through the warp PE (a
+// register and its 3:1 multiplexer) and F_a, F_b, F_c in the ray PE; grad only in the
+// pipelines.
+TEST_CASE("cost: the accuracy options' extras", "[cost][accuracy]") {
+  const GateTable t;
+  ResolvedFormats f = paperFormats();
+  CHECK(accuracyExtras(f).empty());
+  const ArrayCost a = arrayCost(f, 256, 384, 40, 384, RayPeKind::today);
+  f.accuracy = kAccuracyVyFrac;
+  const int k = f.vyFracBits;
+  std::vector<CostExtra> x = accuracyExtras(f);
+  const ArrayCost b = arrayCost(f, 256, 384, 40, 384, RayPeKind::today, ChipModel{}, x);
+  CHECK(b.gatesWarpPe == Approx(a.gatesWarpPe + k * t.flipFlop + 2 * k * t.mux2));
+  CHECK(b.gatesRayPe == Approx(a.gatesRayPe + 3 * k * t.flipFlop));
+  CHECK(b.gatesWarpRow == a.gatesWarpRow);
+  CHECK(extraGates(x, CostSite::shadePipeline) > 0);
+  f.accuracy = kAccuracyGrad;
+  x = accuracyExtras(f);
+  const ArrayCost c = arrayCost(f, 256, 384, 40, 384, RayPeKind::today, ChipModel{}, x);
+  CHECK(c.gatesWarp == a.gatesWarp);
+  CHECK(c.gatesRay == a.gatesRay);
+  CHECK(extraGates(x, CostSite::shadePipeline) > 0);
+}

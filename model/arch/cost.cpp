@@ -173,6 +173,47 @@ int chipsFor(double gates, double gatesPerChip, double utilisation) {
   return int(std::ceil(gates / (gatesPerChip * utilisation) * (1 - 1e-12)));
 }
 
+std::vector<CostExtra> accuracyExtras(const ResolvedFormats& fmt) {
+  std::vector<CostExtra> x;
+  const int k = fmt.vyFracBits, F = fmt.rayFracBits;
+  const Component ff = Component::flipFlop, fa = Component::fullAdder, mux = Component::mux2;
+  if (fmt.has(kAccuracyVyFrac)) {
+    // The voxel's V_f: the top k fraction bits of its row's accumulator (wires at the
+    // entry), a register beside V_y and its share of the 3:1 input multiplexer.
+    x.push_back({"vyfrac: V_f register", CostSite::warpPe, ff, double(k)});
+    x.push_back({"vyfrac: 3:1 input multiplexer on V_f", CostSite::warpPe, mux, 2.0 * k});
+    x.push_back(
+        {"vyfrac: F_a, F_b, F_c registers (V_f of V_a, V_b, V_c)", CostSite::rayPe, ff, 3.0 * k});
+    // Per pipeline: a weight |d| / (|d| + far) per plane (array dividers of F quotient bits
+    // on k + 2 bits: a subtractor and a multiplexer a cell), the nine window columns moved to
+    // the sample's row (v + (v' - v) w: 9 x F multipliers), and the density's bilinear on
+    // F bits wider values.
+    x.push_back(
+        {"vyfrac: three row-weight dividers", CostSite::shadePipeline, fa, 3.0 * F * (k + 2)});
+    x.push_back({"vyfrac: three row-weight dividers, restoring multiplexers",
+                 CostSite::shadePipeline, mux, 3.0 * F * (k + 2)});
+    x.push_back(
+        {"vyfrac: nine row blends (9 x F multipliers)", CostSite::shadePipeline, fa, 9.0 * 9 * F});
+    x.push_back({"vyfrac: bilinear on F more bits (three multipliers)", CostSite::shadePipeline, fa,
+                 3.0 * F * F});
+  }
+  if (fmt.has(kAccuracyGrad)) {
+    // Per pipeline: four one-sided differences and four blends with the central ones
+    // ((10 + F) x F multipliers). Nothing in the arrays.
+    x.push_back({"grad: four one-sided differences", CostSite::shadePipeline, fa, 4.0 * (9 + F)});
+    x.push_back(
+        {"grad: four central/one-sided blends", CostSite::shadePipeline, fa, 4.0 * (10 + F) * F});
+  }
+  return x;
+}
+
+double extraGates(const std::vector<CostExtra>& extras, CostSite site, const GateTable& t) {
+  double g = 0;
+  for (const CostExtra& e : extras)
+    if (e.site == site) g += e.count * gateEquivalents(e.component, t);
+  return g;
+}
+
 ResolvedFormats paperFormats() {
   return resolveFormats(Formats{}, kPaperN, kPaperImage, kPaperImage);
 }

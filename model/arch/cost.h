@@ -36,8 +36,9 @@ enum class Component { flipFlop, fullAdder, lookahead, equalBit, magnitudeBit, m
 const char* componentName(Component c);
 double gateEquivalents(Component c, const GateTable& t);
 
-// Where a line of hardware sits, for the breakdown (and for extras).
-enum class CostSite { warpPe, warpRow, rayPe };
+// Where a line of hardware sits, for the breakdown (and for extras). shadePipeline: one of
+// the rendering pipelines (only extras are priced there: the arrays' counts leave them out).
+enum class CostSite { warpPe, warpRow, rayPe, shadePipeline };
 // What a line is for: the PE's datapath, the registers the DSP loads (and their load
 // multiplexers), the extra hardware of the `today` ray PE, an extra priced by the caller.
 enum class CostGroup { datapath, dspLoaded, today, extra };
@@ -117,6 +118,12 @@ ArrayCost arrayCost(const ResolvedFormats& fmt, int warpStages, int warpRows, in
                     const std::vector<CostExtra>& extras = {});
 
 int chipsFor(double gates, double gatesPerChip, double utilisation);
+
+// The hardware the accuracy options of fmt add (Formats::accuracy; docs/architecture.md,
+// "Accuracy options"): per warp PE, per ray PE and per rendering pipeline. Empty without.
+std::vector<CostExtra> accuracyExtras(const ResolvedFormats& fmt);
+// The gates of the extras at one site (per PE, row or pipeline).
+double extraGates(const std::vector<CostExtra>& extras, CostSite site, const GateTable& t = {});
 
 // The paper's configuration (section 6.2): 256^3 -> 384^2 at the default formats, a
 // 256 x 384 warp array, a 384-column x 40-row physical ray array, 25 + 25 chips.

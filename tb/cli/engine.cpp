@@ -47,9 +47,12 @@ namespace {
 using json = nlohmann::ordered_json;
 
 // The arrays' gates and chips (model/arch/cost.h): the warp array and the physical ray array.
+// With the accuracy options their extras (accuracyExtras), and the pipelines' share apart.
 void addCost(json& stats, const ResolvedFormats& fmt, int warpStages, int warpRows) {
-  const ArrayCost c =
-      arrayCost(fmt, warpStages, warpRows, fmt.rayRows, fmt.rayWidth, RayPeKind::today);
+  const std::vector<CostExtra> extras = accuracyExtras(fmt);
+  const ArrayCost c = arrayCost(fmt, warpStages, warpRows, fmt.rayRows, fmt.rayWidth,
+                                RayPeKind::today, ChipModel{}, extras);
+  stats["gates_shade_pipeline_accuracy"] = extraGates(extras, CostSite::shadePipeline);
   stats["gates_warp"] = c.gatesWarp;
   stats["gates_ray"] = c.gatesRay;
   stats["chips_warp"] = c.chipsWarp;
