@@ -104,7 +104,8 @@ add_test(NAME stability_n40_n64 COMMAND sh -c
 enable_testing()
 include(Catch)
 add_executable(unit_tests
-  tests/main_test.cpp tests/arch_accuracy_test.cpp tests/arch_test.cpp tests/cli_test.cpp
+  tests/main_test.cpp tests/accuracy_options_test.cpp tests/arch_accuracy_test.cpp
+  tests/arch_test.cpp tests/cli_test.cpp
   tests/cost_test.cpp tests/golden_test.cpp tests/image_io_test.cpp tests/params_test.cpp
   tests/phantom_test.cpp tests/ray_array_test.cpp
   tests/shading_test.cpp tests/sweep_test.cpp tests/upright_test.cpp tests/view_test.cpp
@@ -229,6 +230,24 @@ vrsim_machine_test(machine_tb_upright_bits "upright" --volume spheres --n 24
   --warp2d-pixels 3 --warp2d-mhz 7)
 vrsim_machine_test(machine_tb_rtl_upright "rtl;upright" --check rtl --volume random --n 16
   --views ${vrsim_upright_views} --mode composite --up z --ray-width 8 --warp2d-mhz 55)
+# The accuracy options beyond the paper (--accuracy best: vyfrac, grad): cycle against arch bit
+# for bit and within golden's measured bounds (the options only lower the error), rtl against
+# cycle on delay lines and on the ring of a band, where V_f recirculates with V_b, V_c.
+foreach(vrsim_mode surface composite mip)
+  vrsim_machine_test(machine_tb_accuracy_${vrsim_mode} "golden"
+    --volume spheres --n 40 --views quick --mode ${vrsim_mode} --accuracy best)
+endforeach()
+vrsim_machine_test(machine_tb_rtl_accuracy "rtl" --check rtl --volume spheres --n 16
+  --views quick --mode composite --ray-width 8 --accuracy best)
+vrsim_machine_test(machine_tb_rtl_accuracy_ring "rtl" --check rtl --volume random --n 16
+  --views quick --mode surface --ray-array 6x0 --accuracy vyfrac --vy-frac-bits 3)
+# They cost no clock: a frame pinned at the system clocks the native machine takes (measured:
+# vrsim render --volume phantom:spheres:64 --theta 45 --phi 45 --stats: 28123 cycles; the
+# paper's 256^3 frame with --accuracy best also takes its 1,541,344, docs/benchmarks.md).
+vrsim_machine_test(machine_tb_accuracy_cycles "pin" --volume spheres --n 64 --views paper
+  --mode surface --accuracy best --pin-sys-cycles 28123)
+vrsim_machine_test(machine_tb_native_cycles "pin" --volume spheres --n 64 --views paper
+  --mode surface --pin-sys-cycles 28123)
 # The paper's configuration, a full 256^3 -> 384^2 frame on the 40 x 384 ray array (about 5 s
 # each in Release; the sanitizer build leaves them out: the small frames cover the same code),
 # its system clocks pinned (measured; scripts/timing_model.py predicts 70.1 to 77.2 ms, and
