@@ -54,7 +54,8 @@ target_link_libraries(vr_stimuli PUBLIC PkgConfig::GLM PRIVATE ${TEEM_LIBRARY} $
 
 add_library(vr_arch STATIC
   model/arch/arch.cpp model/arch/cost.cpp model/arch/dsp_initialiser.cpp model/arch/formats.cpp
-  model/arch/memory.cpp model/arch/shading.cpp model/arch/view.cpp model/arch/warp_array.cpp)
+  model/arch/memory.cpp model/arch/shading.cpp model/arch/skip.cpp model/arch/view.cpp
+  model/arch/warp_array.cpp)
 target_link_libraries(vr_arch PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
 
 add_library(vr_golden STATIC tb/golden/field.cpp tb/golden/golden.cpp tb/golden/minmax.cpp)
@@ -93,7 +94,7 @@ add_executable(unit_tests
   tests/main_test.cpp tests/arch_accuracy_test.cpp tests/arch_test.cpp tests/cli_test.cpp
   tests/cost_test.cpp tests/golden_test.cpp tests/image_io_test.cpp tests/params_test.cpp
   tests/phantom_test.cpp tests/ray_array_test.cpp
-  tests/shading_test.cpp tests/sweep_test.cpp tests/view_test.cpp tests/volume_io_test.cpp
+  tests/shading_test.cpp tests/skip_test.cpp tests/sweep_test.cpp tests/view_test.cpp tests/volume_io_test.cpp
   tests/warp_array_test.cpp)
 target_link_libraries(unit_tests PRIVATE vr_cli Catch2::Catch2)
 target_compile_definitions(unit_tests PRIVATE VRSIM_BINARY="$<TARGET_FILE:vrsim>"
@@ -195,6 +196,20 @@ foreach(vrsim_mode surface composite mip)
 endforeach()
 vrsim_machine_test(machine_tb_rtl_paper_pe "rtl" --check rtl --volume spheres --n 16
   --views quick --mode composite --ray-width 8 --ray-pe paper)
+# Skipping what a scene does not need (--skip space,bypass): cycle against arch bit for bit
+# (arch's own lossless test is tests/skip_test.cpp), rtl against cycle in both stream shapes
+# (the ring with bands of rows, delay lines with column strips), small bricks so that small
+# volumes have empty ones.
+foreach(vrsim_mode composite mip)
+  vrsim_machine_test(machine_tb_skip_brainsmall_${vrsim_mode} "golden"
+    --volume brainsmall --views quick --mode ${vrsim_mode} --skip space,bypass)
+endforeach()
+vrsim_machine_test(machine_tb_skip_spheres_surface "golden" --volume spheres --n 40
+  --views quick --mode surface --skip space+bypass --skip-brick 4 --ray-width 16)
+vrsim_machine_test(machine_tb_rtl_skip_bands "rtl" --check rtl --volume spheres --n 16
+  --views quick --mode composite --ray-array 6x0 --skip space,bypass --skip-brick 4)
+vrsim_machine_test(machine_tb_rtl_skip_strips "rtl" --check rtl --volume spheres --n 16
+  --views 45:45,0:0,200:140 --mode surface --ray-width 7 --skip space,bypass --skip-brick 4)
 # The paper's configuration, a full 256^3 -> 384^2 frame on the 40 x 384 ray array (about 5 s
 # each in Release; the sanitizer build leaves them out: the small frames cover the same code),
 # its system clocks pinned (measured; scripts/timing_model.py predicts 70.1 to 77.2 ms, and

@@ -30,7 +30,8 @@ std::string flagSuffix(const ParamSpec& p) {
 // "threshold=300 must be in 0..255 (--threshold)".
 [[noreturn]] void refuse(const ParamSpec& p, const std::string& text) {
   const std::string range = paramRange(p);
-  const bool words = range.rfind("one of ", 0) == 0 || range.rfind("at least ", 0) == 0;
+  const bool words = range.rfind("one of ", 0) == 0 || range.rfind("at least ", 0) == 0 ||
+                     range.rfind("none or ", 0) == 0;
   throw InputError(std::string(p.name) + "=" + text + " must be " + (words ? "" : "in ") + range +
                    flagSuffix(p));
 }
@@ -71,6 +72,14 @@ ParamSpec ParamSpec::pair(const char* name, const char* flag, double lo, double 
   return p;
 }
 
+ParamSpec ParamSpec::set(const char* name, const char* flag, std::vector<std::string> choices,
+                         const char* help) {
+  ParamSpec p = integer(name, flag, 0, double((1u << choices.size()) - 1), help);
+  p.kind = ParamKind::Set;
+  p.choices = std::move(choices);
+  return p;
+}
+
 ParamSpec ParamSpec::openBelow() const {
   ParamSpec p = *this;
   p.loOpen = true;
@@ -102,10 +111,10 @@ std::string paramRange(const ParamSpec& p) {
     one.kind = ParamKind::Int;
     return "AxB, each " + paramRange(one);
   }
-  if (p.kind == ParamKind::Choice) {
+  if (p.kind == ParamKind::Choice || p.kind == ParamKind::Set) {
     std::string s;
     for (const std::string& c : p.choices) s += (s.empty() ? "" : ", ") + c;
-    return "one of " + s;
+    return (p.kind == ParamKind::Set ? "none or a list (a,b or a+b) of " : "one of ") + s;
   }
   std::string s = p.hi >= double(INT_MAX) ? "at least " + paramText(p, p.lo)
                   : p.loOpen || p.hiOpen  ? (p.loOpen ? "(" : "[") + paramText(p, p.lo) + ", " +
@@ -121,6 +130,13 @@ std::string paramText(const ParamSpec& p, double v) {
            std::to_string((long long)std::fmod(v, kPairBase));
   if (p.kind == ParamKind::Choice && v >= 0 && v < double(p.choices.size()) && v == std::floor(v))
     return p.choices[size_t(v)];
+  if (p.kind == ParamKind::Set && v >= 0 && v <= p.hi && v == std::floor(v)) {
+    // Sweep values join items with '+' (a comma separates the values of a sweep).
+    std::string s;
+    for (size_t i = 0; i < p.choices.size(); ++i)
+      if ((uint64_t(v) >> i) & 1u) s += (s.empty() ? "" : "+") + p.choices[i];
+    return s.empty() ? "none" : s;
+  }
   if (p.kind != ParamKind::Real && std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e18)
     return std::to_string((long long)v);
   return shortest(v);
@@ -138,6 +154,10 @@ void checkParam(const ParamSpec& p, double v) {
     if (!(v >= 0 && v < double(p.choices.size()) && v == std::floor(v))) refuse(p, text);
     return;
   }
+  if (p.kind == ParamKind::Set) {
+    if (!(v >= 0 && v <= p.hi && v == std::floor(v))) refuse(p, text);
+    return;
+  }
   const bool below = p.loOpen ? !(v > p.lo) : !(v >= p.lo);
   const bool above = p.hiOpen ? !(v < p.hi) : !(v <= p.hi);
   const bool fraction = p.kind == ParamKind::Int && v != std::floor(v);
@@ -153,6 +173,23 @@ double parseParam(const ParamSpec& p, const std::string& text) {
     for (size_t i = 0; i < p.choices.size(); ++i)
       if (text == p.choices[i]) return double(i);
     refuse(p, text);
+  }
+  if (p.kind == ParamKind::Set) {
+    // "none", or items separated by ',' or '+', each a choice, none twice.
+    if (text == "none") return 0;
+    double mask = 0;
+    size_t at = 0;
+    while (true) {
+      const size_t end = text.find_first_of(",+", at);
+      const std::string item = text.substr(at, end == std::string::npos ? end : end - at);
+      size_t i = 0;
+      while (i < p.choices.size() && item != p.choices[i]) ++i;
+      if (i == p.choices.size() || (uint64_t(mask) >> i) & 1u) refuse(p, text);
+      mask += double(1u << i);
+      if (end == std::string::npos) break;
+      at = end + 1;
+    }
+    return mask;
   }
   double v = 0;
   if (p.kind == ParamKind::Pair) {

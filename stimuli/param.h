@@ -14,7 +14,9 @@
 namespace vr {
 
 // Pair: "AxB", two whole numbers in lo..hi each, carried as A * kPairBase + B.
-enum class ParamKind { Int, Real, Choice, Pair };
+// Set: any of the choices ("a,b" or "a+b", or "none"), carried as the bit mask of their
+// indices (choice i is bit i).
+enum class ParamKind { Int, Real, Choice, Pair, Set };
 constexpr double kPairBase = 65536;
 
 struct ParamSpec {
@@ -35,6 +37,8 @@ struct ParamSpec {
   static ParamSpec choice(const char* name, const char* flag, std::vector<std::string> choices,
                           const char* help);
   static ParamSpec pair(const char* name, const char* flag, double lo, double hi, const char* help);
+  static ParamSpec set(const char* name, const char* flag, std::vector<std::string> choices,
+                       const char* help);
   ParamSpec openBelow() const;
   ParamSpec openAbove() const;
   ParamSpec multiple(int m) const;
@@ -60,7 +64,7 @@ struct Param {
   std::string defaultText() const { return paramText(spec, get(S{})); }
 };
 
-// Bind a spec to a member (int, float, double or an enum) of S.
+// Bind a spec to a member (int, float, double, unsigned or an enum) of S.
 template <class S, class T>
 Param<S> bindParam(ParamSpec spec, T S::*member) {
   auto get = [member](const S& s) {

@@ -53,8 +53,15 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
   FrameSetup& fs = setupStorage;
   WarpedVolume& warped = warpedStorage;
   storeSwapped(vol, view.swap, limited);
-  // DSP: the frame's start values and increments.
+  // The occupancy map, as the memory's write side builds it (space leaping only).
+  static thread_local OccupancyMap mapStorage;
+  OccupancyMap& map = mapStorage;
+  if (formats.skip & kSkipSpace)
+    buildOccupancy(limited, occupancyClasses(p, formats), formats.skipBrick, map);
+  // DSP: the frame's start values and increments, and the plan of the passes.
   initialiseFrame(view, limited.dims, width, height, formats, fs);
+  SkipCounters skipped;
+  planPasses(fs, &map, skipped);
   int threads = p.threads > 0 ? p.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, height);
   // Warp array: rotate every column about X.
@@ -113,6 +120,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
     s.rowBits = fs.fmt.rowBits;
     s.rayFracBits = fs.fmt.rayFracBits;
     s.warpFracBits = fs.fmt.warpFracBits;
+    s.skip = skipped;
     *stats = s;
   }
   return img;

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "model/arch/formats.h"
+#include "model/arch/skip.h"
 #include "model/arch/view.h"
 #include "stimuli/image.h"
 #include "stimuli/render_params.h"
@@ -28,6 +29,7 @@ struct Stats {
   ResolvedFormats fmt;            // the formats the frame resolved to
   int warpStages = 0, rows = 0;   // the warp array's size
   int coordBits = 0, rowBits = 0, rayFracBits = 0, warpFracBits = 0;
+  SkipCounters skip;  // what the skipping options saved (Formats::skip)
 };
 
 // Render one frame. p.width/p.height 0 means the contract's default. Throws InputError

@@ -41,6 +41,22 @@ struct FrameSetup {
 
   // The values the DSP computes for this frame: one start per source row plus one per ray.
   uint64_t dspOps = 0;
+
+  // Skipping (Formats::skip, model/arch/skip.h): per pass (rowBand x colTiles + colTile) the
+  // planes its rays sample, [first, last] (last < first: the pass is skipped); empty: every
+  // pass samples every plane. warpBypass: the warp array passes columns straight through.
+  struct PassPlanes {
+    int first = 0, last = -1;
+  };
+  std::vector<PassPlanes> passPlanes;
+  bool warpBypass = false;
+  // The plane a pass's rays leave at (their R_z limit): the pass's last plane + 1.
+  int passOf(int row, int j) const {
+    return (row / fmt.rayRows) * fmt.colTiles + j / fmt.rayWidth;
+  }
+  int rayLimitZ(int pass) const {
+    return passPlanes.empty() ? dims[2] : passPlanes[size_t(pass)].last + 1;
+  }
 };
 
 // Compute a frame's set-up into fs (its storage reused). Throws InputError when the formats

@@ -62,6 +62,15 @@ const std::vector<Param<Formats>>& formatsParamTable() {
       bindParam(
           P::integer("pv_slots", "--pv-slots", 1, 4, "Hardware: intersection slots per voxel"),
           &F::pvSlots),
+      // Choice i is bit i of Formats::skip (kSkipSpace, kSkipErt, kSkipBypass).
+      bindParam(P::set("skip", "--skip", {"space", "ert", "bypass"},
+                       "Hardware: skip what the scene does not need: space (space leaping), "
+                       "ert (early ray termination), bypass (the warp array at theta_x 0, "
+                       "passes no ray needs); none by default"),
+                &F::skip),
+      bindParam(P::integer("skip_brick", "--skip-brick", 1, 256,
+                           "Hardware: space leaping's brick side in voxels (one bit a brick)"),
+                &F::skipBrick),
       // V_y is rowBits + 2 bits signed and is held in 16 bits.
       bindParam(P::integer("row_bits", nullptr, 0, 13,
                            "Hardware: warp row bits (0: the narrowest that holds the image)"),
@@ -77,7 +86,11 @@ const std::vector<Param<Formats>>& formatsParamTable() {
   return table;
 }
 
-void checkFormats(const Formats& f) { checkParams(formatsParamTable(), f); }
+void checkFormats(const Formats& f) {
+  checkParams(formatsParamTable(), f);
+  if (f.skip & kSkipErt)
+    throw InputError("skip=ert: early ray termination in the machine is not built yet (--skip)");
+}
 
 ResolvedFormats resolveFormats(const Formats& f, int n, int width, int height) {
   ResolvedFormats r;

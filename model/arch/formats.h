@@ -19,6 +19,12 @@ namespace vr {
 // steps past it, on to its next voxel.
 enum class RayPeMode { today, paper };
 
+// Hardware that skips what a scene does not need (docs/architecture.md, "Skipping what a
+// scene does not need"): bits of Formats::skip, in the order of the `skip` choices.
+constexpr unsigned kSkipSpace = 1u;   // space leaping: the occupancy map trims each pass
+constexpr unsigned kSkipErt = 2u;     // early ray termination (not built yet: refused)
+constexpr unsigned kSkipBypass = 4u;  // warp bypass at theta_x = 0; passes no ray needs
+
 struct Formats {
   // Bits of a voxel coordinate (the memory incrementor's x, y, z; V_x and V_z in the ray
   // array). 0: the narrowest that holds the volume (8 for 256^3).
@@ -43,6 +49,10 @@ struct Formats {
   int rayRows = 40;
   int rayWidth = 0;
   RayPeMode rayPe = RayPeMode::today;
+  // Skipping options (kSkip*), off by default: the paper's machine.
+  unsigned skip = 0;
+  // Space leaping: the occupancy map's brick side, in voxels (one bit a brick).
+  int skipBrick = 16;
 };
 
 // The formats' parameters: names (ray_frac_bits, ...), flags, ranges, help.

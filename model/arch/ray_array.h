@@ -122,7 +122,7 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
              Done&& done) {
   // Locals, not fields: the slot stores below may alias any 32-bit field, and the compiler
   // would reload every one of them each sample.
-  const int F = fs.fmt.rayFracBits, lx = fs.dims[0], lz = fs.dims[2];
+  const int F = fs.fmt.rayFracBits, lx = fs.dims[0];
   const int width = fs.width, rayWidth = fs.fmt.rayWidth, slots = fs.fmt.pvSlots;
   const int32_t dx = fs.rayDx, dz = fs.rayDz;
   const bool paperPe = fs.fmt.rayPe == RayPeMode::paper;
@@ -132,13 +132,14 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
   for (int first = 0; first < width; first += rayWidth) {
     ++scratch.current;
     const int last = std::min(width, first + rayWidth) - 1;
+    const int rayLz = fs.rayLimitZ(fs.passOf(row, first));  // lz unless a skip plan trims it
     for (int j = last; j >= first; --j) {
       RayRegs ray = fs.rays[size_t(row) * width + j];
       if (ray.active) ++rc.raysActive;
       bool wanted = true;
       int prevCell = -1, run = 0;
       const uint32_t fresh = scratch.current << 3;
-      const int64_t count = raySampleCount(ray, dx, dz, lx, lz, F);
+      const int64_t count = raySampleCount(ray, dx, dz, lx, rayLz, F);
       rc.samples += uint64_t(count);  // less the paper PE's skipped ones, below
       int32_t rx = ray.rx, rz = ray.rz;
       for (int64_t k = count; k > 0; --k, rx += dx, rz += dz) {

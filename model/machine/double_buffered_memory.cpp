@@ -83,6 +83,12 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
     b.vol.dims = gen_.limitedDims;
     b.vol.voxels.assign(size_t(dims_[0]) * dims_[1] * dims_[2], 0);
     b.written = b.accessesWritten = 0;
+    // Space leaping: the map against this frame's transfer function or threshold.
+    mapping_ = (ctx_.formats.skip & kSkipSpace) != 0;
+    if (mapping_) {
+      classes_ = occupancyClasses(ctx_.params, ctx_.formats);
+      resetOccupancy(b.vol.dims, ctx_.formats.skipBrick, b.map);
+    }
     writes_ = std::make_unique<WriteCounter>(layout_, write_, gen_);
     b.sequence = sequence_++;
     b.writeStartNs = (sc_time_stamp() + delay).to_seconds() * 1e9;
@@ -103,8 +109,14 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
       const uint64_t w = addr + i;
       const int x = int(w % nx), y = int((w / nx) % ny), z = int(w / (uint64_t(nx) * ny));
       const unsigned run = std::min<unsigned>(len - i, unsigned(nx - x));
-      for (unsigned k = 0; k < run; ++k)
-        b.vol.voxels[size_t(gen_.address(x + int(k), y, z))] = data[i + k];
+      for (unsigned k = 0; k < run; ++k) {
+        const int64_t a = gen_.address(x + int(k), y, z);
+        b.vol.voxels[size_t(a)] = data[i + k];
+        if (mapping_ && classes_[data[i + k]]) {  // the map's write port: its brick's bit
+          const int64_t lx = b.vol.dims[0], ly = b.vol.dims[1];
+          markOccupancy(b.map, int(a % lx), int((a / lx) % ly), int(a / (lx * ly)));
+        }
+      }
       writes_->addRow(x, int(run), y, z);
       i += run;
     }
@@ -142,12 +154,28 @@ std::array<int, 3> DoubleBufferedMemory::beginRead() {
   return d;
 }
 
+void DoubleBufferedMemory::beginStream() {
+  pass_ = order_ = 0;
+  while (pass_ < ctx_.passes && ctx_.passSkipped(pass_)) ++pass_;
+  if (pass_ == ctx_.passes) return finishRead();
+  z_ = ctx_.streamFirst(pass_);
+}
+
 void DoubleBufferedMemory::nextColumn() {
   if (++order_ < ctx_.lx) return;
   order_ = 0;
-  if (++z_ < ctx_.lz) return;
-  z_ = 0;
-  if (++pass_ < ctx_.passes) return;
+  if (++z_ <= ctx_.streamLast(pass_)) return;
+  // The next pass that streams, from its first plane.
+  while (++pass_ < ctx_.passes && ctx_.passSkipped(pass_)) {
+  }
+  if (pass_ < ctx_.passes) {
+    z_ = ctx_.streamFirst(pass_);
+    return;
+  }
+  finishRead();
+}
+
+void DoubleBufferedMemory::finishRead() {
   // The last column of the last pass is read: the buffer is free for the next volume.
   reading_ = false;
   buf_[read_].state = State::Free;

@@ -56,6 +56,11 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   // was freed when its last column was read). Returns its limited-view dims.
   bool volumeReady() const;
   std::array<int, 3> beginRead();
+  // The DSP's plan is made: the read side starts at the first plane of the first pass that
+  // streams (with every pass skipped, the buffer is free at once).
+  void beginStream();
+  // The read buffer's occupancy map (built while it was written, space leaping only).
+  const OccupancyMap& occupancy() const { return buf_[read_].map; }
   // Write timing of the volume now in the read buffer.
   double writeStartNs() const { return buf_[read_].writeStartNs; }
   double writeEndNs() const { return buf_[read_].writeEndNs; }
@@ -73,6 +78,7 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   struct Buffer {
     State state = State::Free;
     LimitedVolume vol;
+    OccupancyMap map;  // space leaping: one bit a brick, set as the voxels are written
     uint64_t written = 0, accessesWritten = 0;
     uint64_t sequence = 0;     // volumes are read in the order they were written
     sc_core::sc_time readyAt;  // Full from when the last write's delay has passed
@@ -82,6 +88,9 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   void readClock();  // SC_METHOD on clk.pos()
   void nextColumn();
+  void finishRead();  // the last column is read: the buffer is free
+  std::array<bool, 256> classes_{};  // the values the map marks (space leaping)
+  bool mapping_ = false;
   void startColumn(double ns);  // the read of the next column begins at time ns
 
   FrameContext& ctx_;

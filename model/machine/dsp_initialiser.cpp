@@ -10,13 +10,15 @@ namespace vr::machine {
 using namespace sc_core;
 
 void computeFrameSetup(FrameContext& ctx, const ViewDecomposition& view,
-                       const std::array<int, 3>& dims) {
+                       const std::array<int, 3>& dims, const OccupancyMap* map) {
   const int n = std::max(dims[0], std::max(dims[1], dims[2]));
   const int side = defaultImageSide(n);
   ctx.view = view;
   ctx.width = ctx.params.width > 0 ? ctx.params.width : side;
   ctx.height = ctx.params.height > 0 ? ctx.params.height : side;
   initialiseFrame(view, dims, ctx.width, ctx.height, ctx.formats, ctx.fs);
+  ctx.skip = SkipCounters{};
+  planPasses(ctx.fs, map, ctx.skip);
   ctx.tables = makeShadingTables(ctx.params, ctx.fs.fmt);
   ctx.lx = dims[0];
   ctx.ly = dims[1];
@@ -86,8 +88,16 @@ uint64_t DspInitialiser::raysOfPass(int p) const {
 void DspInitialiser::beginFrame() {
   const std::array<int, 3> dims = memory_.beginRead();
   ctx_.frame = next_;
-  computeFrameSetup(ctx_, frames_[next_].view, dims);
+  computeFrameSetup(ctx_, frames_[next_].view, dims, &memory_.occupancy());
   ctx_.stats = FrameStats{};
+  ctx_.stats.skip = ctx_.skip;
+  if (!ctx_.fs.passPlanes.empty())  // a plane may stream in no pass: count the volume here
+    for (const WarpCounters& c : ctx_.planeCounts) {  // one column's counts, lx columns
+      ctx_.stats.voxelsIn += c.voxelsIn * uint64_t(ctx_.lx);
+      ctx_.stats.voxelsDropped += c.voxelsDropped * uint64_t(ctx_.lx);
+      ctx_.stats.voxelsCropped += c.voxelsCropped * uint64_t(ctx_.lx);
+    }
+  memory_.beginStream();
   ctx_.stats.frame = next_;
   ctx_.stats.startNs = sc_time_stamp().to_seconds() * 1e9;
   ctx_.stats.writeStartNs = memory_.writeStartNs();

@@ -47,7 +47,8 @@ class DspInitialiser : public sc_core::sc_module {
 
 // Fill ctx's set-up for a frame of limited dims `dims` (the DSP's computation; also used to
 // check a request before simulation). Throws InputError where the formats cannot hold it.
+// map: the read buffer's occupancy map (space leaping), or nullptr.
 void computeFrameSetup(FrameContext& ctx, const ViewDecomposition& view,
-                       const std::array<int, 3>& dims);
+                       const std::array<int, 3>& dims, const OccupancyMap* map = nullptr);
 
 }  // namespace vr::machine

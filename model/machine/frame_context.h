@@ -2,11 +2,13 @@
 // loads into the arrays' registers and tables), and what the machine measures per frame.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "model/arch/dsp_initialiser.h"
 #include "model/arch/shading.h"
+#include "model/arch/skip.h"
 #include "model/arch/view.h"
 #include "model/arch/warp_array.h"
 #include "model/machine/machine_config.h"
@@ -52,6 +54,8 @@ struct FrameStats {
   uint64_t raysActive = 0, samples = 0, samplesLost = 0, samplesShaded = 0, beyondTwo = 0;
   uint64_t samplesSkipped = 0;  // the paper's ray PE: a ray's second sample in one voxel
   int maxSamplesPerVoxelRay = 0;
+  SkipCounters skip;  // what the skipping options saved (the DSP's plan, Formats::skip)
+  uint64_t warpBypassColumns = 0;  // columns past the warp array's stages (the bypass)
   // The volume's write through TLM (the host), for this frame's volume.
   double writeStartNs = 0, writeEndNs = 0;
   double frameTimeMs() const { return (endNs - startNs) * 1e-6; }
@@ -96,6 +100,20 @@ struct FrameContext {
   int passRowFirst(int p) const { return (p / fs.fmt.colTiles) * rows; }
   int passRowLast(int p) const { return std::min(height, passRowFirst(p) + rows) - 1; }
   int streamRowFirst(int p) const { return passRowFirst(p) - (streamRows - rows) / 2; }
+  // The planes pass p streams: every plane, or with a skip plan its rays' planes and one
+  // either side for the shading window (last < first: the pass is skipped).
+  int streamFirst(int p) const {
+    if (fs.passPlanes.empty()) return 0;
+    const FrameSetup::PassPlanes& q = fs.passPlanes[size_t(p)];
+    return q.first > q.last ? 0 : std::max(0, q.first - 1);
+  }
+  int streamLast(int p) const {
+    if (fs.passPlanes.empty()) return lz - 1;
+    const FrameSetup::PassPlanes& q = fs.passPlanes[size_t(p)];
+    return q.first > q.last ? -1 : std::min(lz - 1, q.last + 1);
+  }
+  bool passSkipped(int p) const { return streamLast(p) < streamFirst(p); }
+  SkipCounters skip;  // the DSP's plan of this frame
   FrameStats stats;
 };
 

@@ -40,6 +40,9 @@ RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArra
 void RayArray::beginFrame() {
   frame_ = ctx_.frame;
   s_.pass = 0;
+  s_.zFirst = 0;
+  s_.zLast = ctx_.lz - 1;
+  s_.rayLz = ctx_.lz;
   // Enough planes of delay line that a slot's window is still there when it leaves PE 0.
   s_.ringPlanes = 3 + (s_.cols + 3 + ctx_.lx - 1) / ctx_.lx + 1;
   s_.planes.assign(size_t(s_.ringPlanes) * ctx_.lx * s_.rows, 0);
@@ -51,8 +54,11 @@ void RayArray::beginPass() {
   popped_ = emitted_ = 0;
   p0_->valid = p1_->valid = cur_->valid = false;
   ringStart_ = s_.edge;
-  posPlane_.assign(ctx_.lx, -2);
-  nextKey_ = -ctx_.lx;
+  s_.zFirst = ctx_.streamFirst(s_.pass);
+  s_.zLast = ctx_.streamLast(s_.pass);
+  s_.rayLz = ctx_.fs.rayLimitZ(s_.pass);
+  posPlane_.assign(ctx_.lx, s_.zFirst - 2);
+  nextKey_ = (s_.zFirst - 1) * ctx_.lx;
   positionsDone_ = 0;
   for (int y = 0; y < s_.rows; ++y)
     for (int x = 0; x < s_.cols; ++x)
@@ -77,7 +83,7 @@ void RayArray::storeColumn(const ColumnRef& c) {
 // plane behind it; the last plane's slots flush without one. A clock without its column,
 // or without room for what the slot may give, is a bubble.
 void RayArray::streamLine() {
-  const int total = ctx_.lx * ctx_.lz;
+  const int total = ctx_.lx * (s_.zLast - s_.zFirst + 1);
   const bool needPop = popped_ < total;
   const bool needEmit = popped_ >= ctx_.lx;
   if (needPop && in->num_available() == 0) {
@@ -110,9 +116,9 @@ void RayArray::streamRing() {
   const int P = int(s_.entered.size());
   const int o = int((s_.edge - ringStart_ - 1) % uint64_t(P));
   RayEntry& e = s_.entered[s_.edge % P];
-  if (o >= ctx_.lx || posPlane_[o] >= ctx_.lz - 1) return;  // an empty or finished position
+  if (o >= ctx_.lx || posPlane_[o] >= s_.zLast) return;  // an empty or finished position
   const int z = posPlane_[o] + 1;
-  const bool needColumn = z + 1 < ctx_.lz;
+  const bool needColumn = z + 1 <= s_.zLast;
   const int x = ctx_.xOfOrder(o);
   if (needColumn && !haveHead_ && in->num_available() > 0) {
     in->nb_read(head_);
@@ -122,7 +128,7 @@ void RayArray::streamRing() {
   // waits for its column) holds, as does one whose column has not arrived.
   const bool inTurn = z * ctx_.lx + o == nextKey_;
   const bool starved = !inTurn || (needColumn && !haveHead_);
-  const bool full = z >= 0 && out->num_free() - wrote_ - inFlight_ - 1 < 1;
+  const bool full = z >= s_.zFirst && out->num_free() - wrote_ - inFlight_ - 1 < 1;
   if (starved || full) {
     ++(starved ? ctx_.stats.rayStarved : ctx_.stats.rayBackpressure);
     // The synchroniser alone: the column this slot waits for, or the room it needs, is
@@ -130,7 +136,7 @@ void RayArray::streamRing() {
     if (starved ? inTurn && cdcInSync(in) > 0
                 : out->num_free() + cdcReturning(out) - wrote_ - inFlight_ - 1 >= 1)
       ++(starved ? ctx_.stats.syncWarpRayEmpty : ctx_.stats.syncRayShadeFull);
-    if (z < 0) return;        // nothing there yet: an empty position
+    if (z < s_.zFirst) return;  // nothing there yet: an empty position
     e.valid = e.hold = true;  // the slot that just left goes round again
     e.hits.clear();
     ++inFlight_;
@@ -151,7 +157,7 @@ void RayArray::streamRing() {
   e.hits.clear();
   ++inFlight_;
   datapath->enter(e);
-  if (z == ctx_.lz - 1 && ++positionsDone_ == ctx_.lx) phase_ = Phase::Drain;
+  if (z == s_.zLast && ++positionsDone_ == ctx_.lx) phase_ = Phase::Drain;
 }
 
 // Slot k of the pass enters every row.
@@ -160,7 +166,7 @@ void RayArray::emit(int k) {
   e.valid = true;
   e.hold = false;
   e.pass = s_.pass;
-  e.z = k / ctx_.lx;
+  e.z = s_.zFirst + k / ctx_.lx;
   e.x = ctx_.xOfOrder(k % ctx_.lx);
   e.hits.clear();
   ++inFlight_;
@@ -227,6 +233,16 @@ void RayArray::exitStage(int& wrote) {
   cur_->valid = false;
 }
 
+// The pass is over (drained, or skipped by the plan).
+void RayArray::endPass() {
+  passes_done.write(s_.pass + 1);
+  if (++s_.pass == ctx_.passes) {
+    doneFrame_ = ctx_.frame;
+    frame_done.write(ctx_.frame);
+  }
+  phase_ = Phase::Idle;
+}
+
 void RayArray::clock() {
   const uint64_t edge = ++s_.edge;
   int wrote = 0;
@@ -239,6 +255,10 @@ void RayArray::clock() {
     case Phase::Idle:
       if (!active || doneFrame_ == ctx_.frame || passes_ready.read() <= s_.pass) {
         if (active && doneFrame_ != ctx_.frame) ++ctx_.stats.rayIdleCycles;
+        return;
+      }
+      if (ctx_.passSkipped(s_.pass)) {  // the plan skips it: no load, no stream
+        endPass();
         return;
       }
       phase_ = Phase::Load;
@@ -266,12 +286,7 @@ void RayArray::clock() {
       finishColumn(*p1_, p0_, nullptr, wrote);
       p0_->valid = p1_->valid = false;
       datapath->endPass();
-      passes_done.write(s_.pass + 1);
-      if (++s_.pass == ctx_.passes) {
-        doneFrame_ = ctx_.frame;
-        frame_done.write(ctx_.frame);
-      }
-      phase_ = Phase::Idle;
+      endPass();
       return;
   }
 }

@@ -9,7 +9,7 @@ namespace vr::machine {
 using namespace sc_core;
 
 void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst) const {
-  if (z < 0 || z >= ctx.lz)
+  if (z < zFirst || z > zLast)
     std::fill(dst.begin(), dst.end(), 0);
   else
     std::memcpy(dst.data(), &planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows], rows);
@@ -17,7 +17,7 @@ void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst) const {
 
 RayStreamSlot RayStream::enteringSlot(const RayEntry& e, int y) const {
   RayStreamSlot s;
-  s.valid = e.z >= 0;  // the ring's fill lap carries plane 0 as V_a and nothing to compare
+  s.valid = e.z >= zFirst;  // the ring's fill lap carries the first plane as V_a, no compare
   s.vx = uint16_t(e.x);
   s.vz = uint16_t(std::max(e.z, 0));
   s.va = delayed(e.z + 1, e.x, y);
@@ -116,7 +116,7 @@ RayStreamSlot RayDatapathCycle::slotAt(int x, int y) {
 // The rays waiting on the slot's voxel step now, in each row from the highest PE down (the
 // order the slot meets them).
 void RayDatapathCycle::enter(RayEntry& e) {
-  if (e.hold || e.z < 0) return;  // every ray is past it, or it is the ring's fill lap
+  if (e.hold || e.z < s_.zFirst) return;  // every ray is past it, or the ring's fill lap
   const int cols = s_.cols;
   const int key = e.z * ctx_.lx + ctx_.orderOfX(e.x);
   // Row by row, the highest PE first: sort by key row * cols + (cols - 1 - x), which is
@@ -148,7 +148,7 @@ void RayDatapathCycle::enter(RayEntry& e) {
     for (; i < bucket_.size() && bucket_[i] / cols == row; ++i) {
       const int id = bucket_[i], x = id % cols;
       const RayLoad w = s_.loadWord(s_.pass, x, row);
-      const RayPeConfig c{w.dx, w.dz, w.pixel, ctx_.lx, ctx_.lz, F, ctx_.fs.fmt.pvSlots, paperPe};
+      const RayPeConfig c{w.dx, w.dz, w.pixel, ctx_.lx, s_.rayLz, F, ctx_.fs.fmt.pvSlots, paperPe};
       RayRegs& ray = rays_[id];
       const int before = hit.count;
       const int taken = rayPeStep(ray, c, s, counters);
@@ -214,6 +214,9 @@ void RayDatapathRtl::beginFrame() {
   pe_lx.write(uint16_t(ctx_.lx));
   pe_lz.write(uint16_t(ctx_.lz));
 }
+
+// The pass's rays leave at its last plane + 1 (the DSP's broadcast l_z; lz without a plan).
+void RayDatapathRtl::beginPass(int) { pe_lz.write(uint16_t(s_.rayLz)); }
 
 // Bubbles at the inputs; the samples the PEs took at the last edge (instrumentation).
 void RayDatapathRtl::startEdge() {

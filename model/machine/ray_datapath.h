@@ -53,6 +53,9 @@ struct RayStream {
   const int rows, cols;
   uint64_t edge = 0;  // rising edges so far
   int pass = 0;
+  // The planes this pass streams (every plane unless a skip plan trims it; others read as 0)
+  // and the plane its rays leave at (the PEs' l_z).
+  int zFirst = 0, zLast = -1, rayLz = 0;
   // The plane delay lines: ringPlanes planes x lx columns x rows.
   std::vector<uint8_t> planes;
   int ringPlanes = 3;
@@ -64,7 +67,7 @@ struct RayStream {
   const RayEntry& enteredAt(uint64_t t) const { return entered[t % entered.size()]; }
   // Voxel (x, row) of plane z from the delay lines, 0 outside the volume.
   uint8_t delayed(int z, int x, int row) const {
-    if (z < 0 || z >= ctx.lz) return 0;
+    if (z < zFirst || z > zLast) return 0;
     return planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows + row];
   }
   // Every row of plane z at column x into dst (zeros outside the volume).
@@ -137,7 +140,7 @@ class RayDatapathRtl : public RayArrayRtl, public RayDatapathIf {
   void beginFrame() override;
   void startEdge() override;
   void loadStep(int pass, int step) override;
-  void beginPass(int) override {}
+  void beginPass(int pass) override;
   void enter(RayEntry& e) override;
   void leave(const RayEntry& e, RayExit& c) override;
   void endPass() override;

@@ -30,9 +30,41 @@ WarpArray::WarpArray(const sc_module_name& name, FrameContext& ctx,
   dont_initialize();
 }
 
+// The bypass (Formats::skip bypass, theta_x = 0): every plane's row map is the entry shift,
+// so a column goes from the input register to the output in one clock, past the PEs (which
+// see bubbles). Only between frames' columns: none is in flight through the stages.
+bool WarpArray::bypassClock(WarpEntry& e) {
+  if (!(ctx_.frame >= 0 && ctx_.fs.warpBypass && inFlight_ == 0)) return false;
+  e.valid = false;
+  datapath->enter(e);
+  if (in->num_available() == 0) {
+    if (frame_active.read() && memory_.reading()) ++ctx_.stats.warpStarved;
+    if (cdcInSync(in) > 0) ++ctx_.stats.syncMemWarpEmpty;
+    return true;
+  }
+  if (out->num_free() == 0) {
+    ++ctx_.stats.warpBackpressure;
+    if (cdcReturning(out) > 0) ++ctx_.stats.syncWarpRayFull;
+    return true;
+  }
+  ColumnRef ref;
+  in->nb_read(ref);
+  const uint8_t* src = memory_.column(ref.slot);
+  const int* source = ctx_.sourceOfRow(ref.z);
+  const int slot = poolNext_;
+  poolNext_ = (poolNext_ + 1) % poolSlots_;
+  uint8_t* dst = &pool_[size_t(slot) * rows_];
+  for (int r = 0; r < rows_; ++r) dst[r] = source[r] >= 0 ? src[source[r]] : 0;
+  ref.slot = slot;
+  out->nb_write(ref);
+  ++ctx_.stats.warpBypassColumns;
+  return true;
+}
+
 void WarpArray::clock() {
   const uint64_t edge = ++ring_.edge;
   WarpEntry& e = ring_.entries[edge % ring_.entries.size()];
+  if (bypassClock(e)) return;
   // Leave: the column that entered n + 1 edges ago, into the pool and the FIFO (the credit
   // kept room for it).
   int wrote = 0;
@@ -40,7 +72,7 @@ void WarpArray::clock() {
     const int slot = poolNext_;
     poolNext_ = (poolNext_ + 1) % poolSlots_;
     datapath->leave(e, &pool_[size_t(slot) * rows_]);
-    if (e.ref.pass == 0) {
+    if (e.ref.pass == 0 && ctx_.fs.passPlanes.empty()) {  // else counted by the DSP
       const WarpCounters& c = ctx_.planeCounts[e.ref.z];
       ctx_.stats.voxelsIn += c.voxelsIn;
       ctx_.stats.voxelsDropped += c.voxelsDropped;

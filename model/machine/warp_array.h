@@ -44,6 +44,7 @@ class WarpArray : public sc_core::sc_module {
 
  private:
   void clock();  // SC_METHOD on clk.pos()
+  bool bypassClock(WarpEntry& e);  // this edge bypasses the stages (returns whether it did)
 
   FrameContext& ctx_;
   const DoubleBufferedMemory& memory_;

@@ -56,6 +56,18 @@ void addCost(json& stats, const ResolvedFormats& fmt, int warpStages, int warpRo
   stats["chips_ray"] = c.chipsRay;
 }
 
+// What the skipping options saved (Formats::skip): the DSP's plan, the same in every engine.
+void addSkip(json& j, const SkipCounters& s) {
+  j["skip_passes_skipped"] = s.passesSkipped;
+  j["skip_planes_skipped"] = s.planesSkipped;
+  j["skip_columns_skipped"] = s.columnsSkipped;
+  j["skip_rays_leapt"] = s.raysLeapt;
+  j["skip_positions_skipped"] = s.positionsSkipped;
+  j["skip_warp_bypass"] = s.warpBypass ? 1 : 0;
+  j["skip_map_bits"] = s.mapBits;
+  j["skip_map_occupied"] = s.mapOccupied;
+}
+
 json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
   json j;
   j["frame"] = f.frame;
@@ -109,6 +121,8 @@ json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
   j["max_samples_per_voxel_ray"] = f.maxSamplesPerVoxelRay;
   j["samples_beyond_two"] = f.beyondTwo;
   j["samples_skipped_paper_pe"] = f.samplesSkipped;
+  addSkip(j, f.skip);
+  j["warp_bypass_columns"] = f.warpBypassColumns;
   return j;
 }
 
@@ -240,6 +254,7 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, co
     stats["max_samples_per_voxel_ray"] = as.maxSamplesPerVoxelRay;
     stats["samples_beyond_two"] = as.beyondTwo;
     stats["samples_skipped_paper_pe"] = as.samplesSkipped;
+    addSkip(stats, as.skip);
     stats["ray_passes"] = as.passes;
     stats["ray_width"] = as.rayWidth;
     stats["ray_array_rows"] = as.rayRows;

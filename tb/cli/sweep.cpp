@@ -93,10 +93,11 @@ std::string formatNumber(double v) {
 }
 
 // Check one value of a key (the table's check, the same message as vrsim render's); returns
-// it canonical: integers without sign or leading zeros, reals and choices as given.
+// it canonical: integers without sign or leading zeros, sets in table order joined by '+',
+// reals and choices as given.
 std::string checkValue(const Setting& k, const std::string& v) {
   const double x = parseParam(k.spec, v);
-  return k.spec.kind == ParamKind::Int ? paramText(k.spec, x) : v;
+  return k.spec.kind == ParamKind::Int || k.spec.kind == ParamKind::Set ? paramText(k.spec, x) : v;
 }
 
 // A CSV cell: quoted when it holds a comma, quote or line break.

@@ -1,0 +1,181 @@
+// The occupancy map and the DSP's plan of the passes.
+#include "model/arch/skip.h"
+
+#include <algorithm>
+
+#include "model/arch/ray_array.h"
+#include "model/arch/shading.h"
+#include "model/arch/warp_array.h"
+
+namespace vr {
+
+std::array<bool, 256> occupancyClasses(const RenderParams& p, const Formats& f) {
+  ResolvedFormats r;
+  static_cast<Formats&>(r) = f;
+  const ShadingTables t = makeShadingTables(p, r);
+  std::array<bool, 256> c{};
+  bool any = false;
+  for (int v = 0; v < 256; ++v) {
+    // A density at or below v (Q8.8) interpolates the table at entries 0..v only.
+    if (t.mode == Mode::Surface) any = any || v >= t.threshold;
+    if (t.mode == Mode::Composite) any = any || t.opacity[v] > 0;
+    if (t.mode == Mode::Mip) any = any || v > 0;
+    c[v] = any;
+  }
+  return c;
+}
+
+size_t OccupancyMap::occupiedCount() const {
+  return size_t(std::count_if(bits.begin(), bits.end(), [](uint8_t b) { return b != 0; }));
+}
+
+void resetOccupancy(const std::array<int, 3>& dims, int brick, OccupancyMap& m) {
+  m.brick = brick;
+  m.dims = dims;
+  for (int a = 0; a < 3; ++a) m.bricks[a] = (dims[a] + brick - 1) / brick;
+  m.bits.assign(size_t(m.bricks[0]) * m.bricks[1] * m.bricks[2], 0);
+}
+
+void markOccupancy(OccupancyMap& m, int x, int y, int z) {
+  // The bricks whose cells or one-voxel border hold the voxel: along each axis its own, and
+  // the neighbour when it lies on a face.
+  const int B = m.brick, c[3] = {x, y, z};
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max(0, (c[a] - 1) / B);
+    hi[a] = std::min(m.bricks[a] - 1, (c[a] + 1) / B);
+    if (c[a] == 0) lo[a] = 0;
+  }
+  for (int bz = lo[2]; bz <= hi[2]; ++bz)
+    for (int by = lo[1]; by <= hi[1]; ++by)
+      for (int bx = lo[0]; bx <= hi[0]; ++bx)
+        m.bits[(size_t(bz) * m.bricks[1] + by) * m.bricks[0] + bx] = 1;
+}
+
+void buildOccupancy(const LimitedVolume& v, const std::array<bool, 256>& classes, int brick,
+                    OccupancyMap& m) {
+  resetOccupancy(v.dims, brick, m);
+  const int lx = v.dims[0], ly = v.dims[1], lz = v.dims[2];
+  const uint8_t* p = v.voxels.data();
+  for (int z = 0; z < lz; ++z)
+    for (int y = 0; y < ly; ++y)
+      for (int x = 0; x < lx; ++x, ++p)
+        if (classes[*p]) markOccupancy(m, x, y, z);
+}
+
+namespace {
+
+// Whether warp row band [r0, r1] of plane z receives a voxel of an occupied brick: the
+// source rows aimed at those rows (targets grow with y', so they are one run) against the
+// map's bricks of that plane, any column.
+bool planeOccupied(const FrameSetup& fs, const std::vector<uint8_t>& rowsOccupied, int brick,
+                   int bricksY, int z, int r0, int r1) {
+  const int ly = fs.dims[1];
+  const uint8_t* occ = &rowsOccupied[size_t(z / brick) * bricksY];
+  for (int y = 0; y < ly; ++y) {
+    const int t = warpTarget(fs, y, z);
+    if (t > r1) break;
+    if (t >= r0 && occ[y / brick]) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
+  const unsigned skip = fs.fmt.skip;
+  // Without a map (a request checked before it is written) space leaping plans nothing.
+  const bool space = (skip & kSkipSpace) != 0 && map, bypass = (skip & kSkipBypass) != 0;
+  fs.passPlanes.clear();
+  // Bypass: nothing to rotate when every plane's row map is the entry shift.
+  fs.warpBypass = false;
+  if (bypass && fs.warpInc == 0) {
+    fs.warpBypass = true;
+    for (int y = 0; y < fs.dims[1] && fs.warpBypass; ++y)
+      fs.warpBypass = warpTarget(fs, y, 0) == y + fs.entryOffset;
+  }
+  sc.warpBypass = fs.warpBypass;
+  if (!space && !bypass) return;
+  if (space && map->dims != fs.dims) return;  // not this volume's map: plan nothing
+  const int F = fs.fmt.rayFracBits, lx = fs.dims[0], lz = fs.dims[2];
+  const int W = fs.width, H = fs.height, R = fs.fmt.rayRows, C = fs.fmt.rayWidth;
+  // The map folded along x' (bricks of each brick row of each brick plane): whole planes are
+  // what the memory leaves out.
+  std::vector<uint8_t> rowsOccupied;
+  int bricksY = 0, brick = 1;
+  if (space) {
+    brick = map->brick;
+    bricksY = map->bricks[1];
+    rowsOccupied.assign(size_t(map->bricks[2]) * bricksY, 0);
+    for (int bz = 0; bz < map->bricks[2]; ++bz)
+      for (int by = 0; by < bricksY; ++by)
+        for (int bx = 0; bx < map->bricks[0]; ++bx)
+          rowsOccupied[size_t(bz) * bricksY + by] |= map->occupied(bx, by, bz);
+    sc.mapBits = map->bits.size();
+    sc.mapOccupied = map->occupiedCount();
+  }
+  fs.passPlanes.resize(size_t(fs.fmt.passes));
+  std::vector<uint8_t> occupied(size_t(lz), 0);
+  for (int p = 0; p < fs.fmt.passes; ++p) {
+    const int r0 = (p / fs.fmt.colTiles) * R, r1 = std::min(H, r0 + R) - 1;
+    const int j0 = (p % fs.fmt.colTiles) * C, j1 = std::min(W, j0 + C) - 1;
+    // The planes the pass's active rays sample.
+    int first = lz, last = -1;
+    for (int r = r0; r <= r1; ++r)
+      for (int j = j0; j <= j1; ++j) {
+        const RayRegs& ray = fs.rays[size_t(r) * W + j];
+        const int64_t k = raySampleCount(ray, fs.rayDx, fs.rayDz, lx, lz, F);
+        if (k == 0) continue;
+        first = std::min(first, cellOf(ray.rz, F));
+        last = std::max(last, cellOf(int32_t(ray.rz + (k - 1) * fs.rayDz), F));
+      }
+    // Space: a sample's density interpolates its row of planes z - 1..z + 1, so a plane is
+    // sampled only beside an occupied one.
+    if (space && first <= last) {
+      for (int z = 0; z < lz; ++z)
+        occupied[z] = planeOccupied(fs, rowsOccupied, brick, bricksY, z, r0, r1);
+      int a = lz, b = -1;
+      for (int z = 0; z < lz; ++z)
+        if (occupied[z]) {
+          a = std::min(a, std::max(0, z - 1));
+          b = std::max(b, std::min(lz - 1, z + 1));
+        }
+      first = std::max(first, a);
+      last = std::min(last, b);
+    }
+    FrameSetup::PassPlanes& plan = fs.passPlanes[size_t(p)];
+    plan = first <= last ? FrameSetup::PassPlanes{first, last} : FrameSetup::PassPlanes{};
+    // Every ray of the pass starts at its first plane, by whole steps, and leaves after its
+    // last; the steps it no longer takes are counted.
+    for (int r = r0; r <= r1; ++r)
+      for (int j = j0; j <= j1; ++j) {
+        RayRegs& ray = fs.rays[size_t(r) * W + j];
+        const int64_t before = raySampleCount(ray, fs.rayDx, fs.rayDz, lx, lz, F);
+        if (!ray.active) continue;
+        if (plan.first > plan.last) {
+          ray.active = false;
+        } else if (cellOf(ray.rz, F) < plan.first) {
+          const int64_t need = (int64_t(plan.first) << F) - ray.rz;
+          const int64_t k = (need + fs.rayDz - 1) / fs.rayDz;
+          ray.rx = int32_t(ray.rx + k * fs.rayDx);
+          ray.rz = int32_t(ray.rz + k * fs.rayDz);
+          ray.active = rayInside(ray, lx, plan.last + 1, F);
+        } else {
+          ray.active = rayInside(ray, lx, plan.last + 1, F);
+        }
+        const int64_t after = raySampleCount(ray, fs.rayDx, fs.rayDz, lx, plan.last + 1, F);
+        sc.positionsSkipped += uint64_t(before - after);
+        sc.raysLeapt += before != after;
+      }
+    if (plan.first > plan.last) {
+      ++sc.passesSkipped;
+      sc.planesSkipped += uint64_t(lz);
+    } else {
+      const int s0 = std::max(0, plan.first - 1), s1 = std::min(lz - 1, plan.last + 1);
+      sc.planesSkipped += uint64_t(lz - (s1 - s0 + 1));
+    }
+  }
+  sc.columnsSkipped = sc.planesSkipped * uint64_t(lx);
+}
+
+}  // namespace vr

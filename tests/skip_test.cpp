@@ -1,0 +1,153 @@
+// The skipping options (Formats::skip, model/arch/skip.h): the occupancy map against its
+// definition, the parameter's text, and the lossless claim: with space leaping and the bypass
+// the image is bit-identical to the machine without them, on every phantom, brainsmall and
+// random sparse volumes, in every mode, at range centres and oblique views, in both shapes
+// of the ray array.
+#include "model/arch/skip.h"
+
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "model/arch/arch.h"
+#include "stimuli/errors.h"
+#include "stimuli/phantom_kind.h"
+#include "stimuli/volume_io.h"
+#include "tb/cli/params.h"
+
+using namespace vr;
+
+namespace {
+
+// Sparse random blobs: empty space between them, noise inside.
+Volume sparseVolume(int nx, int ny, int nz, unsigned seed) {
+  Volume v(nx, ny, nz);
+  std::mt19937 rng(seed);
+  for (int b = 0; b < 4; ++b) {
+    const int cx = int(rng() % nx), cy = int(rng() % ny), cz = int(rng() % nz), r = 2 + rng() % 4;
+    for (int z = std::max(0, cz - r); z < std::min(nz, cz + r); ++z)
+      for (int y = std::max(0, cy - r); y < std::min(ny, cy + r); ++y)
+        for (int x = std::max(0, cx - r); x < std::min(nx, cx + r); ++x)
+          v.at(x, y, z) = uint8_t(rng());
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("skip: the occupancy map marks each brick and its one-voxel border", "[skip]") {
+  Volume w = sparseVolume(21, 17, 13, 3);
+  const LimitedVolume v = storeSwapped(w, rangeSwap(4));
+  RenderParams p;
+  p.mode = Mode::Surface;
+  p.threshold = 100;
+  const std::array<bool, 256> cls = occupancyClasses(p, Formats{});
+  CHECK(!cls[99]);
+  CHECK(cls[100]);
+  for (int brick : {1, 4, 5, 16}) {
+    OccupancyMap m;
+    buildOccupancy(v, cls, brick, m);
+    // Brute force: a brick is occupied when a voxel of it, or of the voxels around it, is.
+    for (int bz = 0; bz < m.bricks[2]; ++bz)
+      for (int by = 0; by < m.bricks[1]; ++by)
+        for (int bx = 0; bx < m.bricks[0]; ++bx) {
+          bool any = false;
+          for (int z = bz * brick - 1; z <= (bz + 1) * brick; ++z)
+            for (int y = by * brick - 1; y <= (by + 1) * brick; ++y)
+              for (int x = bx * brick - 1; x <= (bx + 1) * brick; ++x)
+                if (x >= 0 && y >= 0 && z >= 0 && x < v.dims[0] && y < v.dims[1] &&
+                    z < v.dims[2])
+                  any = any || cls[v.at(x, y, z)];
+          INFO("brick " << brick << " (" << bx << ", " << by << ", " << bz << ")");
+          REQUIRE(m.occupied(bx, by, bz) == any);
+        }
+  }
+  // Composite: values whose opacity is 0 at and below them; mip: 0 alone.
+  p.mode = Mode::Composite;
+  const std::array<bool, 256> comp = occupancyClasses(p, Formats{});
+  CHECK(!comp[64]);
+  CHECK(comp[65]);
+  p.mode = Mode::Mip;
+  const std::array<bool, 256> mip = occupancyClasses(p, Formats{});
+  CHECK(!mip[0]);
+  CHECK(mip[1]);
+}
+
+TEST_CASE("skip: the parameter takes none, a list with ',' or '+', and refuses the rest",
+          "[skip]") {
+  const ParamSpec& s = setting("skip").spec;
+  CHECK(parseParam(s, "none") == 0);
+  CHECK(parseParam(s, "space") == kSkipSpace);
+  CHECK(parseParam(s, "space,bypass") == (kSkipSpace | kSkipBypass));
+  CHECK(parseParam(s, "bypass+space") == (kSkipSpace | kSkipBypass));
+  CHECK(paramText(s, kSkipSpace | kSkipBypass) == "space+bypass");
+  CHECK(paramText(s, 0) == "none");
+  for (const char* bad : {"", "spaces", "space,", "space,space", "none,space", "+"})
+    CHECK_THROWS_AS(parseParam(s, bad), InputError);
+  // Early ray termination is not built yet: refused, not ignored.
+  Formats f;
+  f.skip = kSkipErt;
+  CHECK_THROWS_AS(checkFormats(f), InputError);
+}
+
+TEST_CASE("skip: space leaping and the bypass change no pixel", "[skip]") {
+  struct Scene {
+    std::string name;
+    Volume vol;
+    int threshold;
+    TransferFunction tf;
+  };
+  std::vector<Scene> scenes;
+  const TransferFunction phantomTf{64, 192, 0.25f};
+  for (const char* kind : {"spheres", "box", "sphere"})
+    scenes.push_back({kind, makePhantom(kind, {32, 32, 32}, PhantomOptions{}), 128, phantomTf});
+  scenes.push_back({"shepp-logan", makePhantom("shepp-logan", {36, 30, 26}, PhantomOptions{}),
+                    60, TransferFunction{40, 160, 0.2f}});
+  scenes.push_back({"sparse", sparseVolume(29, 23, 31, 7), 128, phantomTf});
+  scenes.push_back({"brainsmall",
+                    readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den"), 40,
+                    TransferFunction{24, 96, 0.2f}});
+  const std::vector<std::pair<double, double>> views = {
+      {0, 0}, {45, 45}, {130, 75}, {200, 140}, {300, 60}, {90, 90}, {30, 178}};
+  uint64_t positionsSkipped = 0, passesSkipped = 0, bypassed = 0;
+  for (const Scene& sc : scenes)
+    for (Mode mode : {Mode::Surface, Mode::Composite, Mode::Mip})
+      for (int shape = 0; shape < 2; ++shape)
+        for (const auto& [t, ph] : views) {
+          // brainsmall: one shape and three views (the slowest volume).
+          if (sc.name == "brainsmall" && (shape == 1 || (t != 0 && t != 130 && t != 45)))
+            continue;
+          RenderParams p;
+          p.mode = mode;
+          p.threshold = sc.threshold;
+          p.tf = sc.tf;
+          p.threads = 1;
+          Formats off;
+          if (shape == 0) off.rayRows = 8;  // bands of rows (the ring)
+          if (shape == 1) {                 // column strips (delay lines)
+            off.rayRows = 0;
+            off.rayWidth = 11;
+          }
+          Formats on = off;
+          on.skip = kSkipSpace | kSkipBypass;
+          on.skipBrick = sc.name == "brainsmall" ? 16 : 4;
+          const ViewDecomposition vd = decomposeView(t, ph);
+          arch::Stats a, b;
+          const Image ref = arch::render(sc.vol, vd, p, off, &a);
+          const Image img = arch::render(sc.vol, vd, p, on, &b);
+          INFO(sc.name << " mode " << int(mode) << " shape " << shape << " view " << t << ":"
+                       << ph);
+          REQUIRE(img.pixels == ref.pixels);
+          // Only samples that change nothing are left out: the same ones are shaded, and
+          // every sample left out is a step the plan counts.
+          CHECK(b.samplesShaded == a.samplesShaded);
+          CHECK(b.samples + b.samplesSkipped + b.skip.positionsSkipped ==
+                a.samples + a.samplesSkipped);
+          positionsSkipped += b.skip.positionsSkipped;
+          passesSkipped += b.skip.passesSkipped;
+          bypassed += b.skip.warpBypass;
+        }
+  // The options did skip something (else the comparison proves nothing).
+  CHECK(positionsSkipped > 0);
+  CHECK(passesSkipped > 0);
+  CHECK(bypassed > 0);
+}
