@@ -54,8 +54,7 @@ TEST_CASE("skip: the occupancy map marks each brick and its one-voxel border", "
           for (int z = bz * brick - 1; z <= (bz + 1) * brick; ++z)
             for (int y = by * brick - 1; y <= (by + 1) * brick; ++y)
               for (int x = bx * brick - 1; x <= (bx + 1) * brick; ++x)
-                if (x >= 0 && y >= 0 && z >= 0 && x < v.dims[0] && y < v.dims[1] &&
-                    z < v.dims[2])
+                if (x >= 0 && y >= 0 && z >= 0 && x < v.dims[0] && y < v.dims[1] && z < v.dims[2])
                   any = any || cls[v.at(x, y, z)];
           INFO("brick " << brick << " (" << bx << ", " << by << ", " << bz << ")");
           REQUIRE(m.occupied(bx, by, bz) == any);
@@ -100,22 +99,21 @@ TEST_CASE("skip: space leaping and the bypass change no pixel", "[skip]") {
   const TransferFunction phantomTf{64, 192, 0.25f};
   for (const char* kind : {"spheres", "box", "sphere"})
     scenes.push_back({kind, makePhantom(kind, {32, 32, 32}, PhantomOptions{}), 128, phantomTf});
-  scenes.push_back({"shepp-logan", makePhantom("shepp-logan", {36, 30, 26}, PhantomOptions{}),
-                    60, TransferFunction{40, 160, 0.2f}});
+  scenes.push_back({"shepp-logan", makePhantom("shepp-logan", {36, 30, 26}, PhantomOptions{}), 60,
+                    TransferFunction{40, 160, 0.2f}});
   scenes.push_back({"sparse", sparseVolume(29, 23, 31, 7), 128, phantomTf});
   scenes.push_back({"brainsmall",
                     readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den"), 40,
                     TransferFunction{24, 96, 0.2f}});
-  const std::vector<std::pair<double, double>> views = {
-      {0, 0}, {45, 45}, {130, 75}, {200, 140}, {300, 60}, {90, 90}, {30, 178}};
+  const std::vector<std::pair<double, double>> views = {{0, 0},    {45, 45}, {130, 75}, {200, 140},
+                                                        {300, 60}, {90, 90}, {30, 178}};
   uint64_t positionsSkipped = 0, passesSkipped = 0, bypassed = 0;
   for (const Scene& sc : scenes)
     for (Mode mode : {Mode::Surface, Mode::Composite, Mode::Mip})
       for (int shape = 0; shape < 2; ++shape)
         for (const auto& [t, ph] : views) {
           // brainsmall: one shape and three views (the slowest volume).
-          if (sc.name == "brainsmall" && (shape == 1 || (t != 0 && t != 130 && t != 45)))
-            continue;
+          if (sc.name == "brainsmall" && (shape == 1 || (t != 0 && t != 130 && t != 45))) continue;
           RenderParams p;
           p.mode = mode;
           p.threshold = sc.threshold;

@@ -51,9 +51,7 @@ struct FrameSetup {
   std::vector<PassPlanes> passPlanes;
   bool warpBypass = false;
   // The plane a pass's rays leave at (their R_z limit): the pass's last plane + 1.
-  int passOf(int row, int j) const {
-    return (row / fmt.rayRows) * fmt.colTiles + j / fmt.rayWidth;
-  }
+  int passOf(int row, int j) const { return (row / fmt.rayRows) * fmt.colTiles + j / fmt.rayWidth; }
   int rayLimitZ(int pass) const {
     return passPlanes.empty() ? dims[2] : passPlanes[size_t(pass)].last + 1;
   }

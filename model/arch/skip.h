@@ -49,12 +49,12 @@ void buildOccupancy(const LimitedVolume& v, const std::array<bool, 256>& classes
 
 // What the plan saved, per frame (stats `skip_*`).
 struct SkipCounters {
-  uint64_t passesSkipped = 0;  // passes with nothing to sample: not loaded, not streamed
-  uint64_t planesSkipped = 0;  // planes of the passes that run, not streamed
-  uint64_t columnsSkipped = 0;  // columns (x', z') not read, every pass
-  uint64_t raysLeapt = 0;      // rays whose start the plan moved on, or made inactive
-  uint64_t positionsSkipped = 0;  // ray steps no PE takes (each would be a sample today)
-  bool warpBypass = false;        // the warp array is bypassed this frame
+  uint64_t passesSkipped = 0;             // passes with nothing to sample: not loaded, not streamed
+  uint64_t planesSkipped = 0;             // planes of the passes that run, not streamed
+  uint64_t columnsSkipped = 0;            // columns (x', z') not read, every pass
+  uint64_t raysLeapt = 0;                 // rays whose start the plan moved on, or made inactive
+  uint64_t positionsSkipped = 0;          // ray steps no PE takes (each would be a sample today)
+  bool warpBypass = false;                // the warp array is bypassed this frame
   uint64_t mapBits = 0, mapOccupied = 0;  // the occupancy map's size and set bits
 };
 

@@ -88,7 +88,7 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   void readClock();  // SC_METHOD on clk.pos()
   void nextColumn();
-  void finishRead();  // the last column is read: the buffer is free
+  void finishRead();                 // the last column is read: the buffer is free
   std::array<bool, 256> classes_{};  // the values the map marks (space leaping)
   bool mapping_ = false;
   void startColumn(double ns);  // the read of the next column begins at time ns

@@ -137,7 +137,7 @@ void RayArray::streamRing() {
                 : out->num_free() + cdcReturning(out) - wrote_ - inFlight_ - 1 >= 1)
       ++(starved ? ctx_.stats.syncWarpRayEmpty : ctx_.stats.syncRayShadeFull);
     if (z < s_.zFirst) return;  // nothing there yet: an empty position
-    e.valid = e.hold = true;  // the slot that just left goes round again
+    e.valid = e.hold = true;    // the slot that just left goes round again
     e.hits.clear();
     ++inFlight_;
     datapath->enter(e);

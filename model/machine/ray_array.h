@@ -56,7 +56,7 @@ class RayArray : public sc_core::sc_module {
   void clock();  // SC_METHOD on clk.pos()
   void beginFrame();
   void beginPass();  // the load phase ends: rays in the PEs
-  void endPass();  // the pass is over: drained, or skipped by the plan
+  void endPass();    // the pass is over: drained, or skipped by the plan
   void exitStage(int& wrote);
   void emit(int k);
   void streamLine();  // a plane at a time through the delay lines

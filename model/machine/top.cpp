@@ -83,7 +83,10 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       warp_to_ray_level("warp_to_ray_level"),
       ray_to_shade_level("ray_to_shade_level"),
       ray_phase("ray_phase"),
-      ray_pass("ray_pass") {
+      ray_pass("ray_pass"),
+      skip_plane_first("skip_plane_first"),
+      skip_plane_last("skip_plane_last"),
+      skip_warp_bypass("skip_warp_bypass") {
   rays_done.write(-1);
   frame_done.write(-1);
   frame_index.write(-1);
@@ -158,6 +161,9 @@ void Top::monitor() {
   ray_to_shade_level.write(ray_to_shade.level());
   ray_phase.write(rays.phase());
   ray_pass.write(rays.pass());
+  skip_plane_first.write(rays.stream().zFirst);
+  skip_plane_last.write(rays.stream().zLast);
+  skip_warp_bypass.write(ctx.frame >= 0 && ctx.fs.warpBypass);
 }
 
 void Top::progress() {
@@ -185,6 +191,9 @@ void Top::traceTo(sc_trace_file* tf) {
   sc_trace(tf, ray_to_shade_level, p + "ray_to_shade_level");
   sc_trace(tf, ray_phase, p + "ray_phase");
   sc_trace(tf, ray_pass, p + "ray_pass");
+  sc_trace(tf, skip_plane_first, p + "skip_plane_first");
+  sc_trace(tf, skip_plane_last, p + "skip_plane_last");
+  sc_trace(tf, skip_warp_bypass, p + "skip_warp_bypass");
 }
 
 }  // namespace vr::machine

@@ -89,6 +89,10 @@ class Top : public sc_core::sc_module {
   void progress();  // a progress line on a terminal
   sc_core::sc_signal<int> mem_to_warp_level, warp_to_ray_level, ray_to_shade_level;
   sc_core::sc_signal<int> ray_phase, ray_pass;
+  // Skipping (--skip): the planes the ray array's pass streams (first, last) and the warp
+  // bypass; the rest of the plan shows as passes that pass without a load.
+  sc_core::sc_signal<int> skip_plane_first, skip_plane_last;
+  sc_core::sc_signal<bool> skip_warp_bypass;
   bool traced_ = false;
 };
 

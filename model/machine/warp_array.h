@@ -43,7 +43,7 @@ class WarpArray : public sc_core::sc_module {
   const WarpRing& ring() const { return ring_; }
 
  private:
-  void clock();  // SC_METHOD on clk.pos()
+  void clock();                    // SC_METHOD on clk.pos()
   bool bypassClock(WarpEntry& e);  // this edge bypasses the stages (returns whether it did)
 
   FrameContext& ctx_;

@@ -1,0 +1,28 @@
+#!/bin/sh
+# The skipping options' frame times (docs/benchmarks.md, "Skipping what a scene does not
+# need"): each scene through the cycle engine with --skip none, bypass, space, space+bypass;
+# one markdown row a scene and option. Usage: scripts/bench_skip.sh [BUILD_DIR] > table.md
+set -eu
+B=${1:-build}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+BRAIN=/usr/share/doc/libvolpack1-dev/examples/brainsmall.den
+echo "| scene | view (T:P) | mode | skip | system clocks | frame ms | f/s | mem accesses read | columns read | samples | passes skipped | planes skipped |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+run() {  # name volume mode extra view
+  for s in none bypass space space+bypass; do
+    "$B/vrsim" render --engine cycle --volume "$2" --mode "$3" $4 --theta "${5%:*}" --phi "${5#*:}" \
+      --skip "$s" --out "$T/i.png" --stats "$T/s.json"
+    python3 - "$T/s.json" "$1" "$5" "$3" "$s" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+print(f"| {sys.argv[2]} | {sys.argv[3]} | {sys.argv[4]} | {sys.argv[5]} | {j['cycles']} | "
+      f"{j['frame_time_ms']:.2f} | {j['fps']:.1f} | {j['mem_accesses_read']} | {j['columns_read']} | "
+      f"{j['samples']} | {j['skip_passes_skipped']} | {j['skip_planes_skipped']} |")
+PY
+  done
+}
+for v in 45:45 0:0 130:75; do run "spheres 256^3" phantom:spheres:256 surface "" $v; done
+for v in 45:45 130:75; do run "box 256^3" phantom:box:256 surface "" $v; done
+for v in 45:45 130:75; do run "Shepp-Logan 256^3" phantom:shepp-logan:256 surface "--threshold 60" $v; done
+for v in 0:0 45:45 130:75; do run "brainsmall" "$BRAIN" composite "--tf 24,96,0.2" $v; done
