@@ -7,8 +7,8 @@ B=${1:-build}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 BRAIN=/usr/share/doc/libvolpack1-dev/examples/brainsmall.den
-echo "| scene | view (T:P) | mode | skip | system clocks | frame ms | f/s | mem accesses read | columns read | samples | passes skipped | planes skipped |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| scene | view (T:P) | mode | skip | system clocks | frame ms | f/s | mem accesses read | columns read | samples | shade jobs | passes skipped | planes skipped |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 run() {  # name volume mode extra view
   for s in none bypass space space+bypass; do
     "$B/vrsim" render --engine cycle --volume "$2" --mode "$3" $4 --theta "${5%:*}" --phi "${5#*:}" \
@@ -18,7 +18,7 @@ import json, sys
 j = json.load(open(sys.argv[1]))
 print(f"| {sys.argv[2]} | {sys.argv[3]} | {sys.argv[4]} | {sys.argv[5]} | {j['cycles']} | "
       f"{j['frame_time_ms']:.2f} | {j['fps']:.1f} | {j['mem_accesses_read']} | {j['columns_read']} | "
-      f"{j['samples']} | {j['skip_passes_skipped']} | {j['skip_planes_skipped']} |")
+      f"{j['samples']} | {j['shade_jobs']} | {j['skip_passes_skipped']} | {j['skip_planes_skipped']} |")
 PY
   done
 }

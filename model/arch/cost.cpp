@@ -212,4 +212,30 @@ ArrayCost arrayCost(const ResolvedFormats& fmt, int warpStages, int warpRows, in
   return c;
 }
 
+OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int coordBits,
+                                  const GateTable& t) {
+  OccupancyMapCost c;
+  c.mapBits = 1;
+  int lowBits = 0, indexBits = 0;
+  for (int a = 0; a < 3; ++a) {
+    const int bricks = (dims[a] + brick - 1) / brick;
+    c.mapBits *= uint64_t(bricks);
+    indexBits += bitsFor(bricks);
+  }
+  lowBits = bitsFor(brick);
+  c.ramBits = 2 * c.mapBits + 256;
+  const int indexPerAxis = (indexBits + 2) / 3;
+  c.lines = {
+      {"face detectors (low address bits == 0, == B-1), 3 axes", Component::equalBit,
+       3.0 * 2 * lowBits},
+      {"neighbour brick index adders, 3 axes", Component::fullAdder, 3.0 * indexPerAxis},
+      {"own / neighbour index multiplexers, 3 axes", Component::mux2, 3.0 * indexPerAxis},
+      {"bank enables: class bit and faces, 8 banks", Component::logicGate, 8.0 * 4},
+      {"read side: first and last plane registers", Component::flipFlop, 2.0 * coordBits},
+      {"read side: last plane comparator", Component::equalBit, double(coordBits)},
+  };
+  for (const MapCostLine& l : c.lines) c.gates += l.count * gateEquivalents(l.component, t);
+  return c;
+}
+
 }  // namespace vr

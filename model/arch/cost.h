@@ -5,6 +5,7 @@
 // calibration.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -128,5 +129,28 @@ ResolvedFormats paperFormats();
 // kPaperChipsWarp chips of gatesPerChip: gatesWarp / (25 x gatesPerChip). Above 1 when the
 // count exceeds what 25 chips hold: docs/cost_model.md.
 double calibrateUtilisation(const ChipModel& chip = {});
+
+// Space leaping's hardware beside the double-buffered memory (--skip space; docs/cost_model.md,
+// "The skipping options"): the occupancy map of each buffer (one bit a brick) in eight banks by
+// the parity of the brick index, so that the up to 2 x 2 x 2 bricks a voxel on a brick's faces
+// sets are written in its one clock (a set-only write: no read); the classification table (256 x
+// 1 bit, loaded with the frame's transfer function or threshold); per limited axis the face
+// detectors of the low address bits (== 0, == B - 1) and an adder with a multiplexer for the
+// neighbour brick's index; the enables; and the read side's first and last plane registers with
+// the end comparator. A brick side that is not a power of two would need a modulo counter per
+// axis instead of the address's low bits: priced the same (the model's simplification).
+struct MapCostLine {
+  std::string what;
+  Component component = Component::flipFlop;
+  double count = 0;
+};
+struct OccupancyMapCost {
+  uint64_t mapBits = 0;    // one map (both buffers hold one each)
+  uint64_t ramBits = 0;    // both maps and the classification table
+  double gates = 0;        // the logic, in GE
+  std::vector<MapCostLine> lines;
+};
+OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int coordBits,
+                                  const GateTable& t = {});
 
 }  // namespace vr

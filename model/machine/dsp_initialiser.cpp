@@ -106,7 +106,9 @@ void DspInitialiser::beginFrame() {
   ctx_.stats.memAccessesWritten = memory_.accessesWritten();
   screen_.reset(ctx_);
   // The warp rows' start values and increment, and the first pass's rays.
-  const uint64_t values = uint64_t(ctx_.ly) + 1 + raysOfPass(0);
+  uint64_t values = uint64_t(ctx_.ly) + 1 + raysOfPass(0);
+  // The skip plan: one decision a pass and plane (its rays' starts are computed anyway).
+  if (!ctx_.fs.passPlanes.empty()) values += uint64_t(ctx_.passes) * uint64_t(ctx_.lz);
   countdown_ = values * uint64_t(ctx_.config.dspCyclesPerValue);
   ctx_.stats.dspCycles = countdown_;
   passesReady_ = 0;

@@ -68,6 +68,14 @@ void addSkip(json& j, const SkipCounters& s) {
   j["skip_map_occupied"] = s.mapOccupied;
 }
 
+// Space leaping's map and logic (model/arch/cost.h), when it is on.
+void addSkipCost(json& j, const ResolvedFormats& f, const std::array<int, 3>& dims) {
+  if (!(f.skip & kSkipSpace)) return;
+  const OccupancyMapCost c = occupancyMapCost(dims, f.skipBrick, f.coordBits);
+  j["skip_map_ram_bits"] = c.ramBits;
+  j["gates_skip_map"] = c.gates;
+}
+
 json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
   json j;
   j["frame"] = f.frame;
@@ -182,6 +190,8 @@ std::vector<Image> renderMachine(Engine e, const std::vector<const Volume*>& vol
   stats["ray_array_rows"] = r.sizes.fmt.rayRows;
   stats["ray_array_cols"] = r.sizes.cols;
   addCost(stats, r.sizes.fmt, r.sizes.stages, r.sizes.rows);
+  addSkipCost(stats, r.sizes.fmt,
+              {volumes.front()->nx, volumes.front()->ny, volumes.front()->nz});
   stats["warp_stages"] = r.sizes.stages;
   stats["warp_rows"] = r.sizes.rows;
   stats["machine"] = {
@@ -260,6 +270,7 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, co
     stats["ray_array_rows"] = as.rayRows;
     stats["ray_array_cols"] = as.rayWidth;
     addCost(stats, as.fmt, as.warpStages, as.rows);
+    addSkipCost(stats, as.fmt, {vol.nx, vol.ny, vol.nz});
     stats["warp_stages"] = as.warpStages;
     stats["warp_rows"] = as.rows;
     stats["formats"] = {{"coord_bits", as.coordBits},
