@@ -200,16 +200,24 @@ vrsim_machine_test(machine_tb_rtl_paper_pe "rtl" --check rtl --volume spheres --
 # (arch's own lossless test is tests/skip_test.cpp), rtl against cycle in both stream shapes
 # (the ring with bands of rows, delay lines with column strips), small bricks so that small
 # volumes have empty ones.
-foreach(vrsim_mode composite mip)
-  vrsim_machine_test(machine_tb_skip_brainsmall_${vrsim_mode} "golden"
-    --volume brainsmall --views quick --mode ${vrsim_mode} --skip space,bypass)
-endforeach()
+vrsim_machine_test(machine_tb_skip_brainsmall_composite "golden" --volume brainsmall
+  --views 0:0,130:75 --mode composite --skip space,ert,bypass)
+vrsim_machine_test(machine_tb_skip_spheres_mip "" --volume spheres --n 40 --views quick
+  --mode mip --skip space,ert,bypass --skip-brick 4)
 vrsim_machine_test(machine_tb_skip_spheres_surface "golden" --volume spheres --n 40
-  --views quick --mode surface --skip space+bypass --skip-brick 4 --ray-width 16)
+  --views quick --mode surface --skip space+ert+bypass --skip-brick 4 --ray-width 16)
 vrsim_machine_test(machine_tb_rtl_skip_bands "rtl" --check rtl --volume spheres --n 16
-  --views quick --mode composite --ray-array 6x0 --skip space,bypass --skip-brick 4)
+  --views 45:45,0:0,130:75 --mode composite --ray-array 6x0 --skip space,ert,bypass
+  --skip-brick 4)
 vrsim_machine_test(machine_tb_rtl_skip_strips "rtl" --check rtl --volume spheres --n 16
-  --views 45:45,0:0,200:140 --mode surface --ray-width 7 --skip space,bypass --skip-brick 4)
+  --views 45:45,0:0,200:140 --mode surface --ray-width 7 --skip space,ert,bypass --skip-brick 4)
+# Early termination's interlock under pressure (one pipeline, shallow FIFOs, the shortest
+# feedback): against arch, and rtl against cycle.
+vrsim_machine_test(machine_tb_ert_stress "" --volume spheres --n 32 --views quick
+  --mode composite --ray-width 11 --fifo-depth 2 --shade-pipelines 1 --skip ert --ert-latency 2)
+vrsim_machine_test(machine_tb_rtl_ert_stress "rtl" --check rtl --volume spheres --n 14
+  --views 45:45,0:0,300:60 --mode surface --ray-array 5x0 --fifo-depth 2 --shade-pipelines 1 --skip ert
+  --ert-latency 2)
 # The paper's configuration, a full 256^3 -> 384^2 frame on the 40 x 384 ray array (about 5 s
 # each in Release; the sanitizer build leaves them out: the small frames cover the same code),
 # its system clocks pinned (measured; scripts/timing_model.py predicts 70.1 to 77.2 ms, and

@@ -181,6 +181,7 @@ TEST_CASE("machine: every frame equals arch, bit for bit", "[machine]") {
     CHECK(s.samplesLost == as.samplesLost);
     CHECK(s.samplesSkipped == as.samplesSkipped);
     CHECK(s.samplesShaded == as.samplesShaded);
+    CHECK(s.ertStopped == as.ertStopped);
     CHECK(s.maxSamplesPerVoxelRay == as.maxSamplesPerVoxelRay);
   }
 }

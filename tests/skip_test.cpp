@@ -82,10 +82,9 @@ TEST_CASE("skip: the parameter takes none, a list with ',' or '+', and refuses t
   CHECK(paramText(s, 0) == "none");
   for (const char* bad : {"", "spaces", "space,", "space,space", "none,space", "+"})
     CHECK_THROWS_AS(parseParam(s, bad), InputError);
-  // Early ray termination is not built yet: refused, not ignored.
-  Formats f;
-  f.skip = kSkipErt;
-  CHECK_THROWS_AS(checkFormats(f), InputError);
+  CHECK(parseParam(s, "space,ert,bypass") == (kSkipSpace | kSkipErt | kSkipBypass));
+  // The feedback's latency: at least 2 planes (below, the interlock would deadlock).
+  CHECK_THROWS_AS(parseParam(setting("ert_latency").spec, "1"), InputError);
 }
 
 TEST_CASE("skip: space leaping and the bypass change no pixel", "[skip]") {
@@ -148,4 +147,60 @@ TEST_CASE("skip: space leaping and the bypass change no pixel", "[skip]") {
   CHECK(positionsSkipped > 0);
   CHECK(passesSkipped > 0);
   CHECK(bypassed > 0);
+}
+
+// Early ray termination: a pixel that is done (opaque, a surface hit, MIP at 255) stops its
+// ray ertLatency planes later. The screen buffer ignored those samples already, so a pixel
+// changes only where a stopped ray's freed intersection slot lets another ray's sample in
+// (samples_lost without it). The golden caster states its own early termination's bound as
+// terminationEpsilon of a pixel (1/512: under one grey level); this holds the machine to it.
+TEST_CASE("skip: early ray termination stays within the golden caster's bound", "[skip]") {
+  std::vector<std::pair<std::string, Volume>> scenes;
+  for (const char* kind : {"spheres", "box", "shepp-logan"})
+    scenes.push_back({kind, makePhantom(kind, {24, 24, 24}, PhantomOptions{})});
+  scenes.push_back(
+      {"brainsmall", readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den")});
+  const float bound = RenderParams{}.terminationEpsilon;  // of a pixel's value, 0..1
+  uint64_t stopped = 0, samplesSaved = 0;
+  int changed = 0;
+  for (const auto& [name, vol] : scenes)
+    for (Mode mode : {Mode::Surface, Mode::Composite, Mode::Mip})
+      for (const auto& [t, ph] :
+           std::vector<std::pair<double, double>>{{0, 0}, {45, 45}, {130, 75}, {200, 140}}) {
+        if (name == "brainsmall" && t != 130) continue;  // the slowest volume: one view
+        RenderParams p;
+        p.mode = mode;
+        p.threads = 1;
+        if (name == "brainsmall") {
+          p.threshold = 40;
+          p.tf = TransferFunction{24, 96, 0.2f};
+        }
+        for (int latency : {2, 7}) {
+          Formats off, on;
+          on.skip = kSkipErt | kSkipSpace;
+          on.ertLatency = latency;
+          off.skip = kSkipSpace;
+          const ViewDecomposition vd = decomposeView(t, ph);
+          arch::Stats a, b;
+          const Image ref = arch::render(vol, vd, p, off, &a);
+          const Image img = arch::render(vol, vd, p, on, &b);
+          INFO(name << " mode " << int(mode) << " view " << t << ":" << ph << " latency "
+                    << latency);
+          float worst = 0;
+          for (size_t i = 0; i < img.pixels.size(); ++i) {
+            worst = std::max(worst, std::abs(img.pixels[i] - ref.pixels[i]));
+            changed += img.pixels[i] != ref.pixels[i];
+          }
+          CHECK(worst <= bound);
+          // Only where slots were lost can a pixel change.
+          if (a.samplesLost == 0) CHECK(img.pixels == ref.pixels);
+          CHECK(b.samplesShaded <= a.samplesShaded);
+          stopped += b.ertStopped;
+          samplesSaved += a.samples - b.samples;
+        }
+      }
+  CHECK(stopped > 0);
+  CHECK(samplesSaved > 0);
+  WARN("pixels changed by early termination: " << changed << "; rays stopped " << stopped
+                                               << ", samples saved " << samplesSaved);
 }

@@ -108,6 +108,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
       s.raysActive += c.raysActive;
       s.beyondTwo += c.beyondTwo;
       s.samplesSkipped += c.skipped;
+      s.ertStopped += c.ertStopped;
       s.maxSamplesPerVoxelRay = std::max(s.maxSamplesPerVoxelRay, c.maxPerVoxelRay);
     }
     s.passes = fs.fmt.passes;

@@ -23,6 +23,7 @@ struct Stats {
   int maxSamplesPerVoxelRay = 0;  // the most samples one voxel gave one ray (bound: 2)
   uint64_t beyondTwo = 0;         // a third sample due in one voxel (bound: never)
   uint64_t samplesSkipped = 0;    // the paper's ray PE: a ray's second sample in one voxel
+  uint64_t ertStopped = 0;        // early ray termination: rays stopped by an opaque pixel
   int passes = 1;                 // of the ray array over the volume
   int rayWidth = 0;               // physical ray-array columns
   int rayRows = 0;                // physical ray-array rows

@@ -145,9 +145,9 @@ struct MapCostLine {
   double count = 0;
 };
 struct OccupancyMapCost {
-  uint64_t mapBits = 0;    // one map (both buffers hold one each)
-  uint64_t ramBits = 0;    // both maps and the classification table
-  double gates = 0;        // the logic, in GE
+  uint64_t mapBits = 0;  // one map (both buffers hold one each)
+  uint64_t ramBits = 0;  // both maps and the classification table
+  double gates = 0;      // the logic, in GE
   std::vector<MapCostLine> lines;
 };
 OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int coordBits,

@@ -71,6 +71,11 @@ const std::vector<Param<Formats>>& formatsParamTable() {
       bindParam(P::integer("skip_brick", "--skip-brick", 1, 256,
                            "Hardware: space leaping's brick side in voxels (one bit a brick)"),
                 &F::skipBrick),
+      // At least 2: a plane's last column leaves the window builder only with the next
+      // plane's first slot, which the interlock would otherwise hold (a deadlock).
+      bindParam(P::integer("ert_latency", "--ert-latency", 2, 1024,
+                           "Hardware: early ray termination's feedback latency, in planes"),
+                &F::ertLatency),
       // V_y is rowBits + 2 bits signed and is held in 16 bits.
       bindParam(P::integer("row_bits", nullptr, 0, 13,
                            "Hardware: warp row bits (0: the narrowest that holds the image)"),
@@ -86,11 +91,7 @@ const std::vector<Param<Formats>>& formatsParamTable() {
   return table;
 }
 
-void checkFormats(const Formats& f) {
-  checkParams(formatsParamTable(), f);
-  if (f.skip & kSkipErt)
-    throw InputError("skip=ert: early ray termination in the machine is not built yet (--skip)");
-}
+void checkFormats(const Formats& f) { checkParams(formatsParamTable(), f); }
 
 ResolvedFormats resolveFormats(const Formats& f, int n, int width, int height) {
   ResolvedFormats r;

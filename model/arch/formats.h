@@ -22,7 +22,7 @@ enum class RayPeMode { today, paper };
 // Hardware that skips what a scene does not need (docs/architecture.md, "Skipping what a
 // scene does not need"): bits of Formats::skip, in the order of the `skip` choices.
 constexpr unsigned kSkipSpace = 1u;   // space leaping: the occupancy map trims each pass
-constexpr unsigned kSkipErt = 2u;     // early ray termination (not built yet: refused)
+constexpr unsigned kSkipErt = 2u;     // early ray termination: an opaque pixel stops its ray PE
 constexpr unsigned kSkipBypass = 4u;  // warp bypass at theta_x = 0; passes no ray needs
 
 struct Formats {
@@ -53,6 +53,10 @@ struct Formats {
   unsigned skip = 0;
   // Space leaping: the occupancy map's brick side, in voxels (one bit a brick).
   int skipBrick = 16;
+  // Early ray termination: the feedback's latency, in planes of the stream. A sample of plane
+  // z that makes its pixel opaque (surface: a hit) stops the ray before its first sample in
+  // plane z + ertLatency (docs/architecture.md, "Early ray termination").
+  int ertLatency = 4;
 };
 
 // The formats' parameters: names (ray_frac_bits, ...), flags, ranges, help.

@@ -23,6 +23,7 @@ struct RayPeCounters {
   uint64_t samplesLost = 0;  // found with every slot of the voxel already taken
   uint64_t beyondTwo = 0;    // a third sample due in one voxel (the bound says never)
   uint64_t skipped = 0;      // paper PE: a ray's second sample in one voxel, not taken
+  uint64_t ertStopped = 0;   // early ray termination: rays stopped by their opaque pixel
 };
 
 // The constants a ray PE is loaded with.
@@ -33,6 +34,10 @@ struct RayPeConfig {
   int fracBits = 8;
   int slots = 2;
   bool paperPe = false;  // one test and one step a clock (RayPeMode::paper)
+  // Early ray termination: the plane from which the PE's pixel needs no sample (the screen
+  // buffer's feedback); at a hit there the ray goes inactive instead.
+  int stopZ = kNoStop;
+  static constexpr int kNoStop = 1 << 30;
 };
 
 inline bool rayInside(const RayRegs& r, int lx, int lz, int fracBits) {
@@ -56,6 +61,11 @@ inline int rayPeStep(RayRegs& ray, const RayPeConfig& c, RayStreamSlot& slot,
   int taken = 0;
   for (int k = 0; k < 3 && ray.active; ++k) {
     if (cellOf(ray.rx, c.fracBits) != slot.vx || cellOf(ray.rz, c.fracBits) != slot.vz) break;
+    if (slot.vz >= c.stopZ) {  // early ray termination: the pixel is opaque, the ray stops
+      ray.active = false;
+      ++counters.ertStopped;
+      break;
+    }
     if (k == 2) {  // no third comparator: the ray would be left behind
       ++counters.beyondTwo;
       break;
@@ -126,6 +136,7 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
   const int width = fs.width, rayWidth = fs.fmt.rayWidth, slots = fs.fmt.pvSlots;
   const int32_t dx = fs.rayDx, dz = fs.rayDz;
   const bool paperPe = fs.fmt.rayPe == RayPeMode::paper;
+  const int ertLatency = fs.fmt.skip & kSkipErt ? fs.fmt.ertLatency : 0;
   uint32_t* const slotOf = scratch.slot.data();
   int maxPerVoxelRay = rc.maxPerVoxelRay;
   uint64_t beyondTwo = 0, lost = 0, skipped = 0;
@@ -142,8 +153,14 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
       const int64_t count = raySampleCount(ray, dx, dz, lx, rayLz, F);
       rc.samples += uint64_t(count);  // less the paper PE's skipped ones, below
       int32_t rx = ray.rx, rz = ray.rz;
+      int stopZ = RayPeConfig::kNoStop;  // early ray termination: the pixel's stop plane
       for (int64_t k = count; k > 0; --k, rx += dx, rz += dz) {
         const int x = cellOf(rx, F), z = cellOf(rz, F);
+        if (z >= stopZ) {  // the opaque pixel stops the ray: no more samples
+          rc.samples -= uint64_t(k);
+          ++rc.ertStopped;
+          break;
+        }
         const int cell = z * lx + x;
         run = cell == prevCell ? run + 1 : 1;
         prevCell = cell;
@@ -159,7 +176,10 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
         const bool kept = int(slot & 7u) < slots;
         slotOf[cell] = slot + kept;
         lost += !kept;
-        if (wanted) wanted = visit(j, x, z, fractionOf(rx, F), fractionOf(rz, F), kept);
+        if (wanted) {
+          wanted = visit(j, x, z, fractionOf(rx, F), fractionOf(rz, F), kept);
+          if (!wanted && ertLatency > 0) stopZ = z + ertLatency;
+        }
       }
       done(j);
     }

@@ -91,6 +91,7 @@ void DspInitialiser::beginFrame() {
   computeFrameSetup(ctx_, frames_[next_].view, dims, &memory_.occupancy());
   ctx_.stats = FrameStats{};
   ctx_.stats.skip = ctx_.skip;
+  ctx_.ertStop.assign(ctx_.ert() ? size_t(ctx_.width) * ctx_.height : 0, RayPeConfig::kNoStop);
   if (!ctx_.fs.passPlanes.empty())  // a plane may stream in no pass: count the volume here
     for (const WarpCounters& c : ctx_.planeCounts) {  // one column's counts, lx columns
       ctx_.stats.voxelsIn += c.voxelsIn * uint64_t(ctx_.lx);

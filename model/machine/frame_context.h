@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/arch/dsp_initialiser.h"
+#include "model/arch/ray_array.h"
 #include "model/arch/shading.h"
 #include "model/arch/skip.h"
 #include "model/arch/view.h"
@@ -56,6 +57,8 @@ struct FrameStats {
   int maxSamplesPerVoxelRay = 0;
   SkipCounters skip;  // what the skipping options saved (the DSP's plan, Formats::skip)
   uint64_t warpBypassColumns = 0;  // columns past the warp array's stages (the bypass)
+  uint64_t ertStopped = 0;         // early ray termination: rays stopped by an opaque pixel
+  uint64_t ertWaitCycles = 0;      // ray clocks a slot waited for the feedback's interlock
   // The volume's write through TLM (the host), for this frame's volume.
   double writeStartNs = 0, writeEndNs = 0;
   double frameTimeMs() const { return (endNs - startNs) * 1e-6; }
@@ -114,6 +117,13 @@ struct FrameContext {
   }
   bool passSkipped(int p) const { return streamLast(p) < streamFirst(p); }
   SkipCounters skip;  // the DSP's plan of this frame
+  // Early ray termination: per pixel the plane from which its ray takes no sample (the
+  // screen buffer's feedback to the ray PEs; RayPeConfig::kNoStop until opaque).
+  std::vector<int> ertStop;
+  bool ert() const { return (fs.fmt.skip & kSkipErt) != 0; }
+  int ertStopAt(int row, int j) const {
+    return ertStop.empty() ? RayPeConfig::kNoStop : ertStop[size_t(row) * width + j];
+  }
   FrameStats stats;
 };
 

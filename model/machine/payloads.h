@@ -37,10 +37,11 @@ struct BatchRef {
 // the 3x3x3 window the window builder gathered from the stream.
 struct ShadeJob {
   uint16_t pixel = 0, row = 0;
+  uint16_t z = 0;  // the sample's plane (early ray termination's stop plane)
   int16_t fx = 0, fz = 0;
   ShadingWindow window;
   bool operator==(const ShadeJob& o) const {
-    return pixel == o.pixel && row == o.row && fx == o.fx && fz == o.fz &&
+    return pixel == o.pixel && row == o.row && z == o.z && fx == o.fx && fz == o.fz &&
            std::memcmp(window.v, o.window.v, sizeof window.v) == 0;
   }
 };
@@ -53,7 +54,7 @@ inline std::ostream& operator<<(std::ostream& s, const BatchRef& b) {
   return s << "{frame=" << b.frame << " slot=" << b.slot << " count=" << b.count << "}";
 }
 inline std::ostream& operator<<(std::ostream& s, const ShadeJob& j) {
-  s << "{pixel=" << j.pixel << " row=" << j.row << " fx=" << j.fx << " fz=" << j.fz
+  s << "{pixel=" << j.pixel << " row=" << j.row << " z=" << j.z << " fx=" << j.fx << " fz=" << j.fz
     << " centre=" << int(j.window.v[1][1][1]) << "}";
   return s;
 }
@@ -70,6 +71,7 @@ inline void sc_trace(sc_core::sc_trace_file* tf, const BatchRef& b, const std::s
 inline void sc_trace(sc_core::sc_trace_file* tf, const ShadeJob& j, const std::string& n) {
   sc_core::sc_trace(tf, j.pixel, n + ".pixel");
   sc_core::sc_trace(tf, j.row, n + ".row");
+  sc_core::sc_trace(tf, j.z, n + ".z");
   sc_core::sc_trace(tf, j.fx, n + ".fx");
   sc_core::sc_trace(tf, j.fz, n + ".fz");
 }

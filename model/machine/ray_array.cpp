@@ -21,6 +21,7 @@ RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArra
       frame_done("frame_done"),
       passes_done("passes_done"),
       datapath("datapath"),
+      batches_done("batches_done"),
       ctx_(ctx),
       warp_(warp),
       s_(ctx, rows, cols) {
@@ -58,6 +59,9 @@ void RayArray::beginPass() {
   s_.zLast = ctx_.streamLast(s_.pass);
   s_.rayLz = ctx_.fs.rayLimitZ(s_.pass);
   posPlane_.assign(ctx_.lx, s_.zFirst - 2);
+  finishedKey_ = (s_.zFirst - 1) * ctx_.lx + ctx_.lx - 1;
+  planeBatches_.assign(ctx_.lz, 0);
+  ertCleared_ = s_.zFirst;
   nextKey_ = (s_.zFirst - 1) * ctx_.lx;
   positionsDone_ = 0;
   for (int y = 0; y < s_.rows; ++y)
@@ -91,6 +95,7 @@ void RayArray::streamLine() {
     if (cdcInSync(in) > 0) ++ctx_.stats.syncWarpRayEmpty;
     return;
   }
+  if (needEmit && !ertReady(s_.zFirst + emitted_ / ctx_.lx)) return;
   if (needEmit && out->num_free() - wrote_ - inFlight_ - 1 < 1) {
     ++ctx_.stats.rayBackpressure;
     if (out->num_free() + cdcReturning(out) - wrote_ - inFlight_ - 1 >= 1)
@@ -128,7 +133,8 @@ void RayArray::streamRing() {
   // waits for its column) holds, as does one whose column has not arrived.
   const bool inTurn = z * ctx_.lx + o == nextKey_;
   const bool starved = !inTurn || (needColumn && !haveHead_);
-  const bool full = z >= s_.zFirst && out->num_free() - wrote_ - inFlight_ - 1 < 1;
+  const bool full = z >= s_.zFirst &&
+                    (out->num_free() - wrote_ - inFlight_ - 1 < 1 || (!starved && !ertReady(z)));
   if (starved || full) {
     ++(starved ? ctx_.stats.rayStarved : ctx_.stats.rayBackpressure);
     // The synchroniser alone: the column this slot waits for, or the room it needs, is
@@ -160,6 +166,17 @@ void RayArray::streamRing() {
   if (z == s_.zLast && ++positionsDone_ == ctx_.lx) phase_ = Phase::Drain;
 }
 
+bool RayArray::ertReady(int z) {
+  if (!ctx_.ert()) return true;
+  const int upTo = z - ctx_.fs.fmt.ertLatency;  // every plane through this one composited
+  while (ertCleared_ <= upTo && finishedKey_ >= ertCleared_ * ctx_.lx + ctx_.lx - 1 &&
+         batches_done.read() >= planeBatches_[ertCleared_])
+    ++ertCleared_;
+  if (ertCleared_ > upTo) return true;
+  ++ctx_.stats.ertWaitCycles;
+  return false;
+}
+
 // Slot k of the pass enters every row.
 void RayArray::emit(int k) {
   RayEntry& e = s_.entered[s_.edge % s_.entered.size()];
@@ -176,7 +193,16 @@ void RayArray::emit(int k) {
 // Gather the windows of column c's intersections (a, b: the slots that left before and
 // after it, used where they are its neighbours in x) into a batch.
 void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote) {
-  if (!c.valid || c.hits.empty()) return;
+  if (!c.valid) return;
+  writeBatch(c, a, b, wrote);
+  if (c.z < s_.zFirst) return;  // the ring's fill lap
+  // Early termination's interlock: how far the builder is, and the batches through each plane.
+  finishedKey_ = c.z * ctx_.lx + ctx_.orderOfX(c.x);
+  planeBatches_[size_t(c.z)] = batchesWritten_;
+}
+
+void RayArray::writeBatch(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote) {
+  if (c.hits.empty()) return;
   const RayExit* side[3] = {nullptr, &c, nullptr};  // x - 1, x, x + 1
   for (const RayExit* n : {a, b}) {
     if (!n || !n->valid || n->pass != c.pass || n->z != c.z) continue;
@@ -192,6 +218,7 @@ void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b
       ShadeJob job;
       job.pixel = h.pv[i].pixel;
       job.row = uint16_t(ctx_.streamRowFirst(c.pass) + h.row);
+      job.z = uint16_t(c.z);
       job.fx = h.pv[i].fx;
       job.fz = h.pv[i].fz;
       for (int dy = 0; dy < 3; ++dy) {
@@ -208,6 +235,7 @@ void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b
       jobs.push_back(job);
     }
   out->nb_write(BatchRef{frame_, slot, int(jobs.size())});
+  ++batchesWritten_;
   ++wrote;
 }
 

@@ -34,6 +34,8 @@ class RayArray : public sc_core::sc_module {
   sc_core::sc_out<int> frame_done;     // the last frame whose every pass has left the array
   sc_core::sc_out<int> passes_done;    // passes finished in this frame
   sc_core::sc_port<RayDatapathIf> datapath;
+  // Early ray termination's interlock: the shading pipelines' batches done so far.
+  sc_core::sc_in<uint64_t> batches_done;
 
   SC_HAS_PROCESS(RayArray);
   RayArray(const sc_core::sc_module_name& name, FrameContext& ctx, const WarpArray& warp, int rows,
@@ -63,6 +65,7 @@ class RayArray : public sc_core::sc_module {
   void streamRing();  // a plane a lap round the ring
   void storeColumn(const ColumnRef& c);
   void finishColumn(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote);
+  void writeBatch(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote);
 
   FrameContext& ctx_;
   const WarpArray& warp_;
@@ -83,6 +86,13 @@ class RayArray : public sc_core::sc_module {
   RayExit *p0_ = &exitBuf_[0], *p1_ = &exitBuf_[1], *cur_ = &exitBuf_[2];
   std::vector<std::vector<ShadeJob>> batches_;
   int batchNext_ = 0;
+  // Early ray termination: a slot of plane z enters only when every job of the pass's planes
+  // up to z - ertLatency is composited, so that each stop plane the PEs compare with is known.
+  bool ertReady(int z);
+  uint64_t batchesWritten_ = 0;         // batches written, since the start
+  int finishedKey_ = -1;                // the stream key of the last column the builder finished
+  std::vector<uint64_t> planeBatches_;  // per plane of the pass: batches written through it
+  int ertCleared_ = 0;                  // planes below it are composited (this pass)
 };
 
 }  // namespace vr::machine

@@ -148,7 +148,8 @@ void RayDatapathCycle::enter(RayEntry& e) {
     for (; i < bucket_.size() && bucket_[i] / cols == row; ++i) {
       const int id = bucket_[i], x = id % cols;
       const RayLoad w = s_.loadWord(s_.pass, x, row);
-      const RayPeConfig c{w.dx, w.dz, w.pixel, ctx_.lx, s_.rayLz, F, ctx_.fs.fmt.pvSlots, paperPe};
+      RayPeConfig c{w.dx, w.dz, w.pixel, ctx_.lx, s_.rayLz, F, ctx_.fs.fmt.pvSlots, paperPe};
+      c.stopZ = ctx_.ertStopAt(ctx_.streamRowFirst(s_.pass) + row, w.pixel);
       RayRegs& ray = rays_[id];
       const int before = hit.count;
       const int taken = rayPeStep(ray, c, s, counters);
@@ -180,6 +181,7 @@ void RayDatapathCycle::enter(RayEntry& e) {
   ctx_.stats.samplesLost += counters.samplesLost;
   ctx_.stats.beyondTwo += counters.beyondTwo;
   ctx_.stats.samplesSkipped += counters.skipped;
+  ctx_.stats.ertStopped += counters.ertStopped;
 }
 
 // The three planes of the slot's column, whole rows at a time from the delay lines.
@@ -200,7 +202,10 @@ RayDatapathRtl::RayDatapathRtl(const sc_module_name& name, FrameContext& ctx,
       pe_lz("pe_lz"),
       pe_in("pe_in", stream.rows),
       pe_out("pe_out", stream.rows),
-      pe_ld("pe_ld", stream.rows) {
+      pe_ld("pe_ld", stream.rows),
+      pe_stop("pe_stop", size_t(stream.rows) * stream.cols) {
+  for (int y = 0; y < stream.rows; ++y)
+    for (int x = 0; x < stream.cols; ++x) peAt(x, y).stop_z(pe_stop[size_t(y) * stream.cols + x]);
   load(pe_load);
   l_x(pe_lx);
   l_z(pe_lz);
@@ -219,7 +224,19 @@ void RayDatapathRtl::beginFrame() {
 void RayDatapathRtl::beginPass(int) { pe_lz.write(uint16_t(s_.rayLz)); }
 
 // Bubbles at the inputs; the samples the PEs took at the last edge (instrumentation).
+int RayDatapathRtl::stopOf(int y, int pixel) const {
+  const int row = ctx_.streamRowFirst(s_.pass) + y;  // margin rows hold no ray
+  if (row < 0 || row >= ctx_.height || pixel >= ctx_.width) return RayPeConfig::kNoStop;
+  return ctx_.ertStopAt(row, pixel);
+}
+
 void RayDatapathRtl::startEdge() {
+  // Early ray termination: each PE's stop plane, of the pixel it holds (the screen buffer's
+  // feedback; the PE's pixel register says which).
+  if (ctx_.ert())
+    for (int y = 0; y < s_.rows; ++y)
+      for (int x = 0; x < s_.cols; ++x)
+        pe_stop[size_t(y) * s_.cols + x].write(stopOf(y, peAt(x, y).r.read().pixel));
   pe_load.write(false);
   for (int y = 0; y < s_.rows; ++y) pe_in[y].write(RayStreamSlot{});
   for (int y = 0; y < s_.rows; ++y)
@@ -280,6 +297,7 @@ void RayDatapathRtl::endPass() {
   ctx_.stats.samplesLost = c.samplesLost - base_.samplesLost;
   ctx_.stats.beyondTwo = c.beyondTwo - base_.beyondTwo;
   ctx_.stats.samplesSkipped = c.skipped - base_.skipped;
+  ctx_.stats.ertStopped = c.ertStopped - base_.ertStopped;
 }
 
 }  // namespace vr::machine

@@ -156,6 +156,8 @@ class RayDatapathRtl : public RayArrayRtl, public RayDatapathIf {
   sc_core::sc_signal<uint16_t> pe_lx, pe_lz;
   sc_core::sc_vector<sc_core::sc_signal<RayStreamSlot>> pe_in, pe_out;
   sc_core::sc_vector<sc_core::sc_signal<RayLoad>> pe_ld;
+  sc_core::sc_vector<sc_core::sc_signal<int>> pe_stop;  // each PE's stop plane
+  int stopOf(int y, int pixel) const;                   // of the pixel in PE row y
 };
 
 }  // namespace vr::machine

@@ -14,6 +14,7 @@ ShadingPipeline::ShadingPipeline(const sc_module_name& name, FrameContext& ctx,
       in("in"),
       rays_done("rays_done"),
       frame_done("frame_done"),
+      batches_done("batches_done"),
       ctx_(ctx),
       rays_(rays),
       screen_(screen) {
@@ -31,6 +32,9 @@ void ShadingPipeline::shade(const ShadeJob& job) {
   ctx_.stats.samplesShaded += shadeAndComposite(t, px, density, [&](uint32_t& s, float& gradMag) {
     windowShade(job.window, ctx_.fs, t, job.fx, job.fz, s, gradMag);
   });
+  // Early ray termination: the opaque pixel's stop plane, fed back to its ray PE.
+  if (px.done && !ctx_.ertStop.empty())
+    ctx_.ertStop[size_t(job.row) * ctx_.width + job.pixel] = job.z + ctx_.fs.fmt.ertLatency;
 }
 
 void ShadingPipeline::clock() {
@@ -53,7 +57,10 @@ void ShadingPipeline::clock() {
       shade(jobs[next_++]);
       ++issued;
     }
-    if (next_ == batch_.count) holding_ = false;
+    if (next_ == batch_.count) {
+      holding_ = false;
+      batches_done.write(++batchesDone_);  // the ray array's interlock (early termination)
+    }
   }
   ctx_.stats.jobs += uint64_t(issued);
   const int fifoLevel = in->num_available();

@@ -23,6 +23,9 @@ class ShadingPipeline : public sc_core::sc_module {
   sc_core::sc_fifo_in<BatchRef> in;
   sc_core::sc_in<int> rays_done;    // the ray array: last frame whose passes have all left
   sc_core::sc_out<int> frame_done;  // last frame whose samples are all in the screen buffer
+  // Batches whose every job is composited, since the start (early ray termination's
+  // interlock in the ray array reads it).
+  sc_core::sc_out<uint64_t> batches_done;
 
   SC_HAS_PROCESS(ShadingPipeline);
   ShadingPipeline(const sc_core::sc_module_name& name, FrameContext& ctx, const RayArray& rays,
@@ -39,6 +42,7 @@ class ShadingPipeline : public sc_core::sc_module {
   bool holding_ = false;  // batch_ taken from the FIFO, not finished
   int drain_ = -1;        // clocks until the last issued sample is composited
   int doneFrame_ = -1;
+  uint64_t batchesDone_ = 0;
 };
 
 }  // namespace vr::machine

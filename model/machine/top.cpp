@@ -69,6 +69,7 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       frame_index("frame_index"),
       passes_done("passes_done"),
       rays_done("rays_done"),
+      batches_done("batches_done"),
       frame_done("frame_done"),
       host("host", frames, memory),
       memory("memory", ctx),
@@ -116,6 +117,8 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
   shading.in(ray_to_shade);
   shading.rays_done(rays_done);
   shading.frame_done(frame_done);
+  shading.batches_done(batches_done);
+  rays.batches_done(batches_done);
 
   SC_METHOD(monitor);
   sensitive << sys_clk.posedge_event();

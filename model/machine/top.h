@@ -73,6 +73,7 @@ class Top : public sc_core::sc_module {
   CdcFifo<BatchRef> ray_to_shade;
   sc_core::sc_signal<bool> frame_active, setup_ready;
   sc_core::sc_signal<int> passes_ready, frame_index, passes_done, rays_done, frame_done;
+  sc_core::sc_signal<uint64_t> batches_done;  // early ray termination's interlock
 
   VolumeSource host;
   DoubleBufferedMemory memory;

@@ -17,6 +17,7 @@ RayPe::RayPe(const sc_module_name& name, const RayPeWidths& w)
       out("out"),
       ld_in("ld_in"),
       r("r"),
+      stop_z("stop_z"),
       eq("eq"),
       r_xi("r_xi"),
       r_zi("r_zi"),
@@ -44,8 +45,9 @@ void RayPe::clock() {
   }
   RayLoad regs = r.read();
   RayStreamSlot s = in.read();
-  const RayPeConfig c{regs.dx,         regs.dz,     regs.pixel,   int(l_x.read()),
-                      int(l_z.read()), widths.frac, widths.slots, widths.paperPe};
+  RayPeConfig c{regs.dx,         regs.dz,     regs.pixel,   int(l_x.read()),
+                int(l_z.read()), widths.frac, widths.slots, widths.paperPe};
+  if (stop_z.size() > 0) c.stopZ = stop_z->read();
   taken = rayPeStep(regs.ray, c, s, counters);
   checkWidths(regs, s);
   r.write(regs);

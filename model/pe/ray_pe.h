@@ -44,6 +44,9 @@ class RayPe : public sc_core::sc_module {
   // The ray registers R_x, R_z, active, x_inc, z_inc and the pixel column (to PE x-1's
   // ld_in).
   sc_core::sc_out<RayLoad> r;
+  // Early ray termination (optional): the plane from which this PE's pixel needs no sample,
+  // fed back from the screen buffer; at a hit there the ray goes inactive.
+  sc_core::sc_port<sc_core::sc_signal_in_if<int>, 1, sc_core::SC_ZERO_OR_MORE_BOUND> stop_z;
 
   // The first comparator's result, the integer parts R_xi, R_zi it compares with V_x, V_z
   // and the fractions R_xf, R_zf it would pass on (combinational from the ray registers and

@@ -131,6 +131,8 @@ json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
   j["samples_skipped_paper_pe"] = f.samplesSkipped;
   addSkip(j, f.skip);
   j["warp_bypass_columns"] = f.warpBypassColumns;
+  j["ert_rays_stopped"] = f.ertStopped;
+  j["ert_wait_cycles"] = f.ertWaitCycles;
   return j;
 }
 
@@ -190,8 +192,7 @@ std::vector<Image> renderMachine(Engine e, const std::vector<const Volume*>& vol
   stats["ray_array_rows"] = r.sizes.fmt.rayRows;
   stats["ray_array_cols"] = r.sizes.cols;
   addCost(stats, r.sizes.fmt, r.sizes.stages, r.sizes.rows);
-  addSkipCost(stats, r.sizes.fmt,
-              {volumes.front()->nx, volumes.front()->ny, volumes.front()->nz});
+  addSkipCost(stats, r.sizes.fmt, {volumes.front()->nx, volumes.front()->ny, volumes.front()->nz});
   stats["warp_stages"] = r.sizes.stages;
   stats["warp_rows"] = r.sizes.rows;
   stats["machine"] = {
@@ -265,6 +266,7 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, co
     stats["samples_beyond_two"] = as.beyondTwo;
     stats["samples_skipped_paper_pe"] = as.samplesSkipped;
     addSkip(stats, as.skip);
+    stats["ert_rays_stopped"] = as.ertStopped;
     stats["ray_passes"] = as.passes;
     stats["ray_width"] = as.rayWidth;
     stats["ray_array_rows"] = as.rayRows;
