@@ -216,6 +216,8 @@ RayDatapathRtl::RayDatapathRtl(const sc_module_name& name, FrameContext& ctx,
 
 void RayDatapathRtl::beginFrame() {
   base_ = counters();
+  // No stop plane until the screen buffer feeds one back (early ray termination).
+  for (auto& stop : pe_stop) stop.write(RayPeConfig::kNoStop);
   pe_lx.write(uint16_t(ctx_.lx));
   pe_lz.write(uint16_t(ctx_.lz));
 }
