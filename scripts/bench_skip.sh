@@ -1,16 +1,19 @@
 #!/bin/sh
 # The skipping options' frame times (docs/benchmarks.md, "Skipping what a scene does not
-# need"): each scene through the cycle engine with --skip none, bypass, space, space+bypass;
-# one markdown row a scene and option. Usage: scripts/bench_skip.sh [BUILD_DIR] > table.md
+# need"): each scene through the cycle engine with each of --skip none, bypass, space,
+# space+bypass, space+ert+bypass; one markdown row a scene and option.
+# Usage: scripts/bench_skip.sh [BUILD_DIR] > table.md   (SKIPS="none space" to choose options,
+# SCENES=pattern to run only the scenes whose name matches)
 set -eu
 B=${1:-build}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 BRAIN=/usr/share/doc/libvolpack1-dev/examples/brainsmall.den
-echo "| scene | view (T:P) | mode | skip | system clocks | frame ms | f/s | mem accesses read | columns read | samples | shade jobs | passes skipped | planes skipped |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| scene | view (T:P) | mode | skip | system clocks | frame ms | f/s | mem accesses read | columns read | samples | shade jobs | passes skipped | planes skipped | rays stopped (ert) |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 run() {  # name volume mode extra view
-  for s in none bypass space space+bypass; do
+  case "$1" in ${SCENES:-*}) ;; *) return ;; esac
+  for s in ${SKIPS:-none bypass space space+bypass space+ert+bypass}; do
     "$B/vrsim" render --engine cycle --volume "$2" --mode "$3" $4 --theta "${5%:*}" --phi "${5#*:}" \
       --skip "$s" --out "$T/i.png" --stats "$T/s.json"
     python3 - "$T/s.json" "$1" "$5" "$3" "$s" <<'PY'
@@ -18,7 +21,7 @@ import json, sys
 j = json.load(open(sys.argv[1]))
 print(f"| {sys.argv[2]} | {sys.argv[3]} | {sys.argv[4]} | {sys.argv[5]} | {j['cycles']} | "
       f"{j['frame_time_ms']:.2f} | {j['fps']:.1f} | {j['mem_accesses_read']} | {j['columns_read']} | "
-      f"{j['samples']} | {j['shade_jobs']} | {j['skip_passes_skipped']} | {j['skip_planes_skipped']} |")
+      f"{j['samples']} | {j['shade_jobs']} | {j['skip_passes_skipped']} | {j['skip_planes_skipped']} | {j['ert_rays_stopped']} |")
 PY
   done
 }
