@@ -55,7 +55,7 @@ target_link_libraries(vr_stimuli PUBLIC PkgConfig::GLM PRIVATE ${TEEM_LIBRARY} $
 add_library(vr_arch STATIC
   model/arch/arch.cpp model/arch/cost.cpp model/arch/dsp_initialiser.cpp
   model/arch/final_warp.cpp model/arch/formats.cpp model/arch/memory.cpp model/arch/overflow.cpp
-  model/arch/shading.cpp model/arch/view.cpp model/arch/warp_array.cpp)
+  model/arch/shading.cpp model/arch/skip.cpp model/arch/view.cpp model/arch/warp_array.cpp)
 target_link_libraries(vr_arch PUBLIC vr_stimuli PkgConfig::GLM Threads::Threads)
 
 add_library(vr_golden STATIC tb/golden/field.cpp tb/golden/golden.cpp tb/golden/minmax.cpp)
@@ -108,7 +108,7 @@ add_executable(unit_tests
   tests/arch_test.cpp tests/cli_test.cpp
   tests/cost_test.cpp tests/golden_test.cpp tests/image_io_test.cpp tests/params_test.cpp
   tests/phantom_test.cpp tests/ray_array_test.cpp
-  tests/shading_test.cpp tests/sweep_test.cpp tests/upright_test.cpp tests/view_test.cpp
+  tests/shading_test.cpp tests/skip_test.cpp tests/sweep_test.cpp tests/upright_test.cpp tests/view_test.cpp
   tests/volume_io_test.cpp
   tests/warp_array_test.cpp
   tests/edge_test.cpp tests/cli_nonsense_test.cpp tests/property_test.cpp)
@@ -248,6 +248,28 @@ vrsim_machine_test(machine_tb_accuracy_cycles "pin" --volume spheres --n 64 --vi
   --mode surface --accuracy best --pin-sys-cycles 28123)
 vrsim_machine_test(machine_tb_native_cycles "pin" --volume spheres --n 64 --views paper
   --mode surface --pin-sys-cycles 28123)
+# Skipping what a scene does not need (--skip space,bypass): cycle against arch bit for bit
+# (arch's own lossless test is tests/skip_test.cpp), rtl against cycle in both stream shapes
+# (the ring with bands of rows, delay lines with column strips), small bricks so that small
+# volumes have empty ones.
+vrsim_machine_test(machine_tb_skip_brainsmall_composite "golden" --volume brainsmall
+  --views 0:0,130:75 --mode composite --skip space,ert,bypass)
+vrsim_machine_test(machine_tb_skip_spheres_mip "" --volume spheres --n 40 --views quick
+  --mode mip --skip space,ert,bypass --skip-brick 4)
+vrsim_machine_test(machine_tb_skip_spheres_surface "golden" --volume spheres --n 40
+  --views quick --mode surface --skip space+ert+bypass --skip-brick 4 --ray-width 16)
+vrsim_machine_test(machine_tb_rtl_skip_bands "rtl" --check rtl --volume spheres --n 16
+  --views 45:45,0:0,130:75 --mode composite --ray-array 6x0 --skip space,ert,bypass
+  --skip-brick 4)
+vrsim_machine_test(machine_tb_rtl_skip_strips "rtl" --check rtl --volume spheres --n 16
+  --views 45:45,0:0,200:140 --mode surface --ray-width 7 --skip space,ert,bypass --skip-brick 4)
+# Early termination's interlock under pressure (one pipeline, shallow FIFOs, the shortest
+# feedback): against arch, and rtl against cycle.
+vrsim_machine_test(machine_tb_ert_stress "" --volume spheres --n 32 --views quick
+  --mode composite --ray-width 11 --fifo-depth 2 --shade-pipelines 1 --skip ert --ert-latency 2)
+vrsim_machine_test(machine_tb_rtl_ert_stress "rtl" --check rtl --volume spheres --n 14
+  --views 45:45,0:0,300:60 --mode surface --ray-array 5x0 --fifo-depth 2 --shade-pipelines 1 --skip ert
+  --ert-latency 2)
 # The paper's configuration, a full 256^3 -> 384^2 frame on the 40 x 384 ray array (about 5 s
 # each in Release; the sanitizer build leaves them out: the small frames cover the same code),
 # its system clocks pinned (measured; scripts/timing_model.py predicts 70.1 to 77.2 ms, and

@@ -189,7 +189,7 @@ double parseParam(const ParamSpec& p, const std::string& text) {
       const std::string item = text.substr(start, end == std::string::npos ? end : end - start);
       size_t i = 0;
       while (i < p.choices.size() && item != p.choices[i]) ++i;
-      if (i == p.choices.size()) refuse(p, text);
+      if (i == p.choices.size() || ((mask >> i) & 1)) refuse(p, text);  // unknown, or twice
       mask |= uint64_t(1) << i;
       if (end == std::string::npos) break;
       start = end + 1;

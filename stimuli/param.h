@@ -66,7 +66,7 @@ struct Param {
   std::string defaultText() const { return paramText(spec, get(S{})); }
 };
 
-// Bind a spec to a member (int, float, double or an enum) of S.
+// Bind a spec to a member (int, float, double, unsigned or an enum) of S.
 template <class S, class T>
 Param<S> bindParam(ParamSpec spec, T S::*member) {
   auto get = [member](const S& s) {

@@ -58,9 +58,16 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
   FrameSetup& fs = setupStorage;
   WarpedVolume& warped = warpedStorage;
   storeSwapped(vol, view.swap, limited);
-  // DSP: the frame's start values and increments.
+  // The occupancy map, as the memory's write side builds it (space leaping only).
+  static thread_local OccupancyMap mapStorage;
+  OccupancyMap& map = mapStorage;
+  if (formats.skip & kSkipSpace)
+    buildOccupancy(limited, occupancyClasses(p, formats), formats.skipBrick, map);
+  // DSP: the frame's start values and increments, and the plan of the passes.
   initialiseFrame(view, limited.dims, width, height, formats, fs);
   const uint64_t overflows = stats ? countRegisterOverflows(fs) : 0;
+  SkipCounters skipped;
+  planPasses(fs, &map, skipped);
   int threads = p.threads > 0 ? p.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, height);
   // Warp array: rotate every column about X.
@@ -113,6 +120,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
       s.raysActive += c.raysActive;
       s.beyondTwo += c.beyondTwo;
       s.samplesSkipped += c.skipped;
+      s.ertStopped += c.ertStopped;
       s.maxSamplesPerVoxelRay = std::max(s.maxSamplesPerVoxelRay, c.maxPerVoxelRay);
     }
     s.passes = fs.fmt.passes;
@@ -126,6 +134,7 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
     s.rayFracBits = fs.fmt.rayFracBits;
     s.warpFracBits = fs.fmt.warpFracBits;
     s.registerOverflows = overflows;
+    s.skip = skipped;
     *stats = s;
   }
   return img;

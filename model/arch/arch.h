@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "model/arch/formats.h"
+#include "model/arch/skip.h"
 #include "model/arch/view.h"
 #include "stimuli/image.h"
 #include "stimuli/render_params.h"
@@ -22,6 +23,7 @@ struct Stats {
   int maxSamplesPerVoxelRay = 0;  // the most samples one voxel gave one ray (bound: 2)
   uint64_t beyondTwo = 0;         // a third sample due in one voxel (bound: never)
   uint64_t samplesSkipped = 0;    // the paper's ray PE: a ray's second sample in one voxel
+  uint64_t ertStopped = 0;        // early ray termination: rays stopped by an opaque pixel
   int passes = 1;                 // of the ray array over the volume
   int rayWidth = 0;               // physical ray-array columns
   int rayRows = 0;                // physical ray-array rows
@@ -29,6 +31,7 @@ struct Stats {
   int warpStages = 0, rows = 0;   // the warp array's size
   int coordBits = 0, rowBits = 0, rayFracBits = 0, warpFracBits = 0;
   uint64_t registerOverflows = 0;  // register values outside their widths (bound: never)
+  SkipCounters skip;  // what the skipping options saved (Formats::skip)
 };
 
 // Render one frame. p.width/p.height 0 means the contract's default. Throws InputError

@@ -80,6 +80,20 @@ const std::vector<Param<Formats>>& formatsParamTable() {
                            "Hardware, --accuracy vyfrac: fraction bits of V_y carried with each "
                            "voxel"),
                 &F::vyFracBits),
+      // Choice i is bit i of Formats::skip (kSkipSpace, kSkipErt, kSkipBypass).
+      bindParam(P::set("skip", "--skip", {"space", "ert", "bypass"}, nullptr,
+                       "Hardware: skip what the scene does not need: space (space leaping), "
+                       "ert (early ray termination), bypass (the warp array at theta_x 0, "
+                       "passes no ray needs); none by default"),
+                &F::skip),
+      bindParam(P::integer("skip_brick", "--skip-brick", 1, 256,
+                           "Hardware: space leaping's brick side in voxels (one bit a brick)"),
+                &F::skipBrick),
+      // At least 2: a plane's last column leaves the window builder only with the next
+      // plane's first slot, which the interlock would otherwise hold (a deadlock).
+      bindParam(P::integer("ert_latency", "--ert-latency", 2, 1024,
+                           "Hardware: early ray termination's feedback latency, in planes"),
+                &F::ertLatency),
       // V_y is rowBits + 2 bits signed and is held in 16 bits.
       bindParam(P::integer("row_bits", nullptr, 0, 13,
                            "Hardware: warp row bits (0: the narrowest that holds the image)"),

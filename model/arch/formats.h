@@ -25,6 +25,11 @@ enum class RayPeMode { today, paper };
 // ray array, and the shading stage interpolates across rows (trilinear, not bilinear plus
 // the nearest row).
 enum AccuracyOption : uint32_t { kAccuracyVyFrac = 1u << 0, kAccuracyGrad = 1u << 1 };
+// Hardware that skips what a scene does not need (docs/architecture.md, "Skipping what a
+// scene does not need"): bits of Formats::skip, in the order of the `skip` choices.
+constexpr unsigned kSkipSpace = 1u;   // space leaping: the occupancy map trims each pass
+constexpr unsigned kSkipErt = 2u;     // early ray termination: an opaque pixel stops its ray PE
+constexpr unsigned kSkipBypass = 4u;  // warp bypass at theta_x = 0; passes no ray needs
 
 struct Formats {
   // Bits of a voxel coordinate (the memory incrementor's x, y, z; V_x and V_z in the ray
@@ -60,6 +65,14 @@ struct Formats {
   // vyfrac: fraction bits of V_y carried with each voxel (the accumulator's top ones).
   int vyFracBits = 4;
   bool has(AccuracyOption o) const { return (accuracy & o) != 0; }
+  // Skipping options (kSkip*), off by default: the paper's machine.
+  unsigned skip = 0;
+  // Space leaping: the occupancy map's brick side, in voxels (one bit a brick).
+  int skipBrick = 16;
+  // Early ray termination: the feedback's latency, in planes of the stream. A sample of plane
+  // z that makes its pixel opaque (surface: a hit) stops the ray before its first sample in
+  // plane z + ertLatency (docs/architecture.md, "Early ray termination").
+  int ertLatency = 4;
 };
 
 // The formats' parameters: names (ray_frac_bits, ...), flags, ranges, help.

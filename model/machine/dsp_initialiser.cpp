@@ -10,13 +10,15 @@ namespace vr::machine {
 using namespace sc_core;
 
 void computeFrameSetup(FrameContext& ctx, const ViewDecomposition& view,
-                       const std::array<int, 3>& dims) {
+                       const std::array<int, 3>& dims, const OccupancyMap* map) {
   const int n = std::max(dims[0], std::max(dims[1], dims[2]));
   const int side = defaultImageSide(n);
   ctx.view = view;
   ctx.width = ctx.params.width > 0 ? ctx.params.width : side;
   ctx.height = ctx.params.height > 0 ? ctx.params.height : side;
   initialiseFrame(view, dims, ctx.width, ctx.height, ctx.formats, ctx.fs);
+  ctx.skip = SkipCounters{};
+  planPasses(ctx.fs, map, ctx.skip);
   ctx.tables = makeShadingTables(ctx.params, ctx.fs.fmt);
   ctx.lx = dims[0];
   ctx.ly = dims[1];
@@ -94,8 +96,17 @@ uint64_t DspInitialiser::raysOfPass(int p) const {
 void DspInitialiser::beginFrame() {
   const std::array<int, 3> dims = memory_.beginRead();
   ctx_.frame = next_;
-  computeFrameSetup(ctx_, frames_[next_].view, dims);
+  computeFrameSetup(ctx_, frames_[next_].view, dims, &memory_.occupancy());
   ctx_.stats = FrameStats{};
+  ctx_.stats.skip = ctx_.skip;
+  ctx_.ertStop.assign(ctx_.ert() ? size_t(ctx_.width) * ctx_.height : 0, RayPeConfig::kNoStop);
+  if (!ctx_.fs.passPlanes.empty())  // a plane may stream in no pass: count the volume here
+    for (const WarpCounters& c : ctx_.planeCounts) {  // one column's counts, lx columns
+      ctx_.stats.voxelsIn += c.voxelsIn * uint64_t(ctx_.lx);
+      ctx_.stats.voxelsDropped += c.voxelsDropped * uint64_t(ctx_.lx);
+      ctx_.stats.voxelsCropped += c.voxelsCropped * uint64_t(ctx_.lx);
+    }
+  memory_.beginStream();
   ctx_.stats.frame = next_;
   ctx_.stats.startNs = sc_time_stamp().to_seconds() * 1e9;
   ctx_.stats.writeStartNs = memory_.writeStartNs();
@@ -104,7 +115,9 @@ void DspInitialiser::beginFrame() {
   ctx_.stats.memAccessesWritten = memory_.accessesWritten();
   screen_.reset(ctx_);
   // The warp rows' start values and increment, and the first pass's rays.
-  const uint64_t values = uint64_t(ctx_.ly) + 1 + raysOfPass(0);
+  uint64_t values = uint64_t(ctx_.ly) + 1 + raysOfPass(0);
+  // The skip plan: one decision a pass and plane (its rays' starts are computed anyway).
+  if (!ctx_.fs.passPlanes.empty()) values += uint64_t(ctx_.passes) * uint64_t(ctx_.lz);
   countdown_ = values * uint64_t(ctx_.config.dspCyclesPerValue);
   ctx_.stats.dspCycles = countdown_;
   passesReady_ = 0;

@@ -21,6 +21,7 @@ RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArra
       frame_done("frame_done"),
       passes_done("passes_done"),
       datapath("datapath"),
+      batches_done("batches_done"),
       ctx_(ctx),
       warp_(warp),
       s_(ctx, rows, cols) {
@@ -42,6 +43,9 @@ RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArra
 void RayArray::beginFrame() {
   frame_ = ctx_.frame;
   s_.pass = 0;
+  s_.zFirst = 0;
+  s_.zLast = ctx_.lz - 1;
+  s_.rayLz = ctx_.lz;
   // Enough planes of delay line that a slot's window is still there when it leaves PE 0.
   s_.ringPlanes = 3 + (s_.cols + 3 + ctx_.lx - 1) / ctx_.lx + 1;
   s_.planes.assign(size_t(s_.ringPlanes) * ctx_.lx * s_.rows, 0);
@@ -57,8 +61,14 @@ void RayArray::beginPass() {
   popped_ = emitted_ = 0;
   p0_->valid = p1_->valid = cur_->valid = false;
   ringStart_ = s_.edge;
-  posPlane_.assign(ctx_.lx, -2);
-  nextKey_ = -ctx_.lx;
+  s_.zFirst = ctx_.streamFirst(s_.pass);
+  s_.zLast = ctx_.streamLast(s_.pass);
+  s_.rayLz = ctx_.fs.rayLimitZ(s_.pass);
+  posPlane_.assign(ctx_.lx, s_.zFirst - 2);
+  finishedKey_ = (s_.zFirst - 1) * ctx_.lx + ctx_.lx - 1;
+  planeBatches_.assign(ctx_.lz, 0);
+  ertCleared_ = s_.zFirst;
+  nextKey_ = (s_.zFirst - 1) * ctx_.lx;
   positionsDone_ = 0;
   for (int y = 0; y < s_.rows; ++y)
     for (int x = 0; x < s_.cols; ++x)
@@ -92,7 +102,7 @@ void RayArray::storeColumn(const ColumnRef& c) {
 // plane behind it; the last plane's slots flush without one. A clock without its column,
 // or without room for what the slot may give, is a bubble.
 void RayArray::streamLine() {
-  const int total = ctx_.lx * ctx_.lz;
+  const int total = ctx_.lx * (s_.zLast - s_.zFirst + 1);
   const bool needPop = popped_ < total;
   const bool needEmit = popped_ >= ctx_.lx;
   if (needPop && in->num_available() == 0) {
@@ -100,6 +110,7 @@ void RayArray::streamLine() {
     if (cdcInSync(in) > 0) ++ctx_.stats.syncWarpRayEmpty;
     return;
   }
+  if (needEmit && !ertReady(s_.zFirst + emitted_ / ctx_.lx)) return;
   if (needEmit && out->num_free() - wrote_ - inFlight_ - 1 < 1) {
     ++ctx_.stats.rayBackpressure;
     if (out->num_free() + cdcReturning(out) - wrote_ - inFlight_ - 1 >= 1)
@@ -125,9 +136,9 @@ void RayArray::streamRing() {
   const int P = int(s_.entered.size());
   const int o = int((s_.edge - ringStart_ - 1) % uint64_t(P));
   RayEntry& e = s_.entered[s_.edge % P];
-  if (o >= ctx_.lx || posPlane_[o] >= ctx_.lz - 1) return;  // an empty or finished position
+  if (o >= ctx_.lx || posPlane_[o] >= s_.zLast) return;  // an empty or finished position
   const int z = posPlane_[o] + 1;
-  const bool needColumn = z + 1 < ctx_.lz;
+  const bool needColumn = z + 1 <= s_.zLast;
   const int x = ctx_.xOfOrder(o);
   if (needColumn && !haveHead_ && in->num_available() > 0) {
     in->nb_read(head_);
@@ -137,7 +148,8 @@ void RayArray::streamRing() {
   // waits for its column) holds, as does one whose column has not arrived.
   const bool inTurn = z * ctx_.lx + o == nextKey_;
   const bool starved = !inTurn || (needColumn && !haveHead_);
-  const bool full = z >= 0 && out->num_free() - wrote_ - inFlight_ - 1 < 1;
+  const bool full = z >= s_.zFirst &&
+                    (out->num_free() - wrote_ - inFlight_ - 1 < 1 || (!starved && !ertReady(z)));
   if (starved || full) {
     ++(starved ? ctx_.stats.rayStarved : ctx_.stats.rayBackpressure);
     // The synchroniser alone: the column this slot waits for, or the room it needs, is
@@ -145,8 +157,8 @@ void RayArray::streamRing() {
     if (starved ? inTurn && cdcInSync(in) > 0
                 : out->num_free() + cdcReturning(out) - wrote_ - inFlight_ - 1 >= 1)
       ++(starved ? ctx_.stats.syncWarpRayEmpty : ctx_.stats.syncRayShadeFull);
-    if (z < 0) return;        // nothing there yet: an empty position
-    e.valid = e.hold = true;  // the slot that just left goes round again
+    if (z < s_.zFirst) return;  // nothing there yet: an empty position
+    e.valid = e.hold = true;    // the slot that just left goes round again
     e.hits.clear();
     ++inFlight_;
     datapath->enter(e);
@@ -166,7 +178,18 @@ void RayArray::streamRing() {
   e.hits.clear();
   ++inFlight_;
   datapath->enter(e);
-  if (z == ctx_.lz - 1 && ++positionsDone_ == ctx_.lx) phase_ = Phase::Drain;
+  if (z == s_.zLast && ++positionsDone_ == ctx_.lx) phase_ = Phase::Drain;
+}
+
+bool RayArray::ertReady(int z) {
+  if (!ctx_.ert()) return true;
+  const int upTo = z - ctx_.fs.fmt.ertLatency;  // every plane through this one composited
+  while (ertCleared_ <= upTo && finishedKey_ >= ertCleared_ * ctx_.lx + ctx_.lx - 1 &&
+         batches_done.read() >= planeBatches_[ertCleared_])
+    ++ertCleared_;
+  if (ertCleared_ > upTo) return true;
+  ++ctx_.stats.ertWaitCycles;
+  return false;
 }
 
 // Slot k of the pass enters every row.
@@ -175,7 +198,7 @@ void RayArray::emit(int k) {
   e.valid = true;
   e.hold = false;
   e.pass = s_.pass;
-  e.z = k / ctx_.lx;
+  e.z = s_.zFirst + k / ctx_.lx;
   e.x = ctx_.xOfOrder(k % ctx_.lx);
   e.hits.clear();
   ++inFlight_;
@@ -185,7 +208,16 @@ void RayArray::emit(int k) {
 // Gather the windows of column c's intersections (a, b: the slots that left before and
 // after it, used where they are its neighbours in x) into a batch.
 void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote) {
-  if (!c.valid || c.hits.empty()) return;
+  if (!c.valid) return;
+  writeBatch(c, a, b, wrote);
+  if (c.z < s_.zFirst) return;  // the ring's fill lap
+  // Early termination's interlock: how far the builder is, and the batches through each plane.
+  finishedKey_ = c.z * ctx_.lx + ctx_.orderOfX(c.x);
+  planeBatches_[size_t(c.z)] = batchesWritten_;
+}
+
+void RayArray::writeBatch(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote) {
+  if (c.hits.empty()) return;
   const RayExit* side[3] = {nullptr, &c, nullptr};  // x - 1, x, x + 1
   for (const RayExit* n : {a, b}) {
     if (!n || !n->valid || n->pass != c.pass || n->z != c.z) continue;
@@ -201,6 +233,7 @@ void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b
       ShadeJob job;
       job.pixel = h.pv[i].pixel;
       job.row = uint16_t(ctx_.streamRowFirst(c.pass) + h.row);
+      job.z = uint16_t(c.z);
       job.fx = h.pv[i].fx;
       job.fz = h.pv[i].fz;
       for (int dy = 0; dy < 3; ++dy) {
@@ -226,6 +259,7 @@ void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b
       jobs.push_back(job);
     }
   out->nb_write(BatchRef{frame_, slot, int(jobs.size())});
+  ++batchesWritten_;
   ++wrote;
 }
 
@@ -251,6 +285,16 @@ void RayArray::exitStage(int& wrote) {
   cur_->valid = false;
 }
 
+// The pass is over (drained, or skipped by the plan).
+void RayArray::endPass() {
+  passes_done.write(s_.pass + 1);
+  if (++s_.pass == ctx_.passes) {
+    doneFrame_ = ctx_.frame;
+    frame_done.write(ctx_.frame);
+  }
+  phase_ = Phase::Idle;
+}
+
 void RayArray::clock() {
   const uint64_t edge = ++s_.edge;
   int wrote = 0;
@@ -263,6 +307,10 @@ void RayArray::clock() {
     case Phase::Idle:
       if (!active || doneFrame_ == ctx_.frame || passes_ready.read() <= s_.pass) {
         if (active && doneFrame_ != ctx_.frame) ++ctx_.stats.rayIdleCycles;
+        return;
+      }
+      if (ctx_.passSkipped(s_.pass)) {  // the plan skips it: no load, no stream
+        endPass();
         return;
       }
       phase_ = Phase::Load;
@@ -290,12 +338,7 @@ void RayArray::clock() {
       finishColumn(*p1_, p0_, nullptr, wrote);
       p0_->valid = p1_->valid = false;
       datapath->endPass();
-      passes_done.write(s_.pass + 1);
-      if (++s_.pass == ctx_.passes) {
-        doneFrame_ = ctx_.frame;
-        frame_done.write(ctx_.frame);
-      }
-      phase_ = Phase::Idle;
+      endPass();
       return;
   }
 }

@@ -9,7 +9,7 @@ namespace vr::machine {
 using namespace sc_core;
 
 void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst) const {
-  if (z < 0 || z >= ctx.lz)
+  if (z < zFirst || z > zLast)
     std::fill(dst.begin(), dst.end(), 0);
   else
     std::memcpy(dst.data(), &planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows], rows);
@@ -27,7 +27,7 @@ void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst,
 
 RayStreamSlot RayStream::enteringSlot(const RayEntry& e, int y) const {
   RayStreamSlot s;
-  s.valid = e.z >= 0;  // the ring's fill lap carries plane 0 as V_a and nothing to compare
+  s.valid = e.z >= zFirst;  // the ring's fill lap carries the first plane as V_a, no compare
   s.vx = uint16_t(e.x);
   s.vz = uint16_t(std::max(e.z, 0));
   s.va = delayed(e.z + 1, e.x, y);
@@ -131,7 +131,7 @@ RayStreamSlot RayDatapathCycle::slotAt(int x, int y) {
 // The rays waiting on the slot's voxel step now, in each row from the highest PE down (the
 // order the slot meets them).
 void RayDatapathCycle::enter(RayEntry& e) {
-  if (e.hold || e.z < 0) return;  // every ray is past it, or it is the ring's fill lap
+  if (e.hold || e.z < s_.zFirst) return;  // every ray is past it, or the ring's fill lap
   const int cols = s_.cols;
   const int key = e.z * ctx_.lx + ctx_.orderOfX(e.x);
   // Row by row, the highest PE first: sort by key row * cols + (cols - 1 - x), which is
@@ -163,7 +163,8 @@ void RayDatapathCycle::enter(RayEntry& e) {
     for (; i < bucket_.size() && bucket_[i] / cols == row; ++i) {
       const int id = bucket_[i], x = id % cols;
       const RayLoad w = s_.loadWord(s_.pass, x, row);
-      const RayPeConfig c{w.dx, w.dz, w.pixel, ctx_.lx, ctx_.lz, F, ctx_.fs.fmt.pvSlots, paperPe};
+      RayPeConfig c{w.dx, w.dz, w.pixel, ctx_.lx, s_.rayLz, F, ctx_.fs.fmt.pvSlots, paperPe};
+      c.stopZ = ctx_.ertStopAt(ctx_.streamRowFirst(s_.pass) + row, w.pixel);
       RayRegs& ray = rays_[id];
       const int before = hit.count;
       const int taken = rayPeStep(ray, c, s, counters);
@@ -195,6 +196,7 @@ void RayDatapathCycle::enter(RayEntry& e) {
   ctx_.stats.samplesLost += counters.samplesLost;
   ctx_.stats.beyondTwo += counters.beyondTwo;
   ctx_.stats.samplesSkipped += counters.skipped;
+  ctx_.stats.ertStopped += counters.ertStopped;
 }
 
 // The three planes of the slot's column, whole rows at a time from the delay lines.
@@ -215,7 +217,10 @@ RayDatapathRtl::RayDatapathRtl(const sc_module_name& name, FrameContext& ctx,
       pe_lz("pe_lz"),
       pe_in("pe_in", stream.rows),
       pe_out("pe_out", stream.rows),
-      pe_ld("pe_ld", stream.rows) {
+      pe_ld("pe_ld", stream.rows),
+      pe_stop("pe_stop", size_t(stream.rows) * stream.cols) {
+  for (int y = 0; y < stream.rows; ++y)
+    for (int x = 0; x < stream.cols; ++x) peAt(x, y).stop_z(pe_stop[size_t(y) * stream.cols + x]);
   load(pe_load);
   l_x(pe_lx);
   l_z(pe_lz);
@@ -226,12 +231,29 @@ RayDatapathRtl::RayDatapathRtl(const sc_module_name& name, FrameContext& ctx,
 
 void RayDatapathRtl::beginFrame() {
   base_ = counters();
+  // No stop plane until the screen buffer feeds one back (early ray termination).
+  for (auto& stop : pe_stop) stop.write(RayPeConfig::kNoStop);
   pe_lx.write(uint16_t(ctx_.lx));
   pe_lz.write(uint16_t(ctx_.lz));
 }
 
+// The pass's rays leave at its last plane + 1 (the DSP's broadcast l_z; lz without a plan).
+void RayDatapathRtl::beginPass(int) { pe_lz.write(uint16_t(s_.rayLz)); }
+
 // Bubbles at the inputs; the samples the PEs took at the last edge (instrumentation).
+int RayDatapathRtl::stopOf(int y, int pixel) const {
+  const int row = ctx_.streamRowFirst(s_.pass) + y;  // margin rows hold no ray
+  if (row < 0 || row >= ctx_.height || pixel >= ctx_.width) return RayPeConfig::kNoStop;
+  return ctx_.ertStopAt(row, pixel);
+}
+
 void RayDatapathRtl::startEdge() {
+  // Early ray termination: each PE's stop plane, of the pixel it holds (the screen buffer's
+  // feedback; the PE's pixel register says which).
+  if (ctx_.ert())
+    for (int y = 0; y < s_.rows; ++y)
+      for (int x = 0; x < s_.cols; ++x)
+        pe_stop[size_t(y) * s_.cols + x].write(stopOf(y, peAt(x, y).r.read().pixel));
   pe_load.write(false);
   for (int y = 0; y < s_.rows; ++y) pe_in[y].write(RayStreamSlot{});
   for (int y = 0; y < s_.rows; ++y)
@@ -299,6 +321,7 @@ void RayDatapathRtl::endPass() {
   ctx_.stats.samplesLost = c.samplesLost - base_.samplesLost;
   ctx_.stats.beyondTwo = c.beyondTwo - base_.beyondTwo;
   ctx_.stats.samplesSkipped = c.skipped - base_.skipped;
+  ctx_.stats.ertStopped = c.ertStopped - base_.ertStopped;
 }
 
 }  // namespace vr::machine

@@ -54,6 +54,9 @@ struct RayStream {
   const int rows, cols;
   uint64_t edge = 0;  // rising edges so far
   int pass = 0;
+  // The planes this pass streams (every plane unless a skip plan trims it; others read as 0)
+  // and the plane its rays leave at (the PEs' l_z).
+  int zFirst = 0, zLast = -1, rayLz = 0;
   // The plane delay lines: ringPlanes planes x lx columns x rows.
   std::vector<uint8_t> planes;
   std::vector<uint8_t> planeFrac;  // vyfrac: the voxels' V_f, the same layout (empty without)
@@ -66,7 +69,7 @@ struct RayStream {
   const RayEntry& enteredAt(uint64_t t) const { return entered[t % entered.size()]; }
   // Voxel (x, row) of plane z from the delay lines, 0 outside the volume.
   uint8_t delayed(int z, int x, int row) const {
-    if (z < 0 || z >= ctx.lz) return 0;
+    if (z < zFirst || z > zLast) return 0;
     return planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows + row];
   }
   // V_f of voxel (x, row) of plane z (vyfrac; 0 outside the volume, as a bubble carries:
@@ -147,7 +150,7 @@ class RayDatapathRtl : public RayArrayRtl, public RayDatapathIf {
   void beginFrame() override;
   void startEdge() override;
   void loadStep(int pass, int step) override;
-  void beginPass(int) override {}
+  void beginPass(int pass) override;
   void enter(RayEntry& e) override;
   void leave(const RayEntry& e, RayExit& c) override;
   void endPass() override;
@@ -163,6 +166,8 @@ class RayDatapathRtl : public RayArrayRtl, public RayDatapathIf {
   sc_core::sc_signal<uint16_t> pe_lx, pe_lz;
   sc_core::sc_vector<sc_core::sc_signal<RayStreamSlot>> pe_in, pe_out;
   sc_core::sc_vector<sc_core::sc_signal<RayLoad>> pe_ld;
+  sc_core::sc_vector<sc_core::sc_signal<int>> pe_stop;  // each PE's stop plane
+  int stopOf(int y, int pixel) const;                   // of the pixel in PE row y
 };
 
 }  // namespace vr::machine

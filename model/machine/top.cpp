@@ -74,6 +74,7 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       passes_done("passes_done"),
       rays_done("rays_done"),
       frame_done("frame_done"),
+      batches_done("batches_done"),
       host("host", frames, memory),
       memory("memory", ctx),
       screen("screen"),
@@ -88,7 +89,10 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       warp_to_ray_level("warp_to_ray_level"),
       ray_to_shade_level("ray_to_shade_level"),
       ray_phase("ray_phase"),
-      ray_pass("ray_pass") {
+      ray_pass("ray_pass"),
+      skip_plane_first("skip_plane_first"),
+      skip_plane_last("skip_plane_last"),
+      skip_warp_bypass("skip_warp_bypass") {
   rays_done.write(-1);
   screen_done.write(-1);
   frame_done.write(-1);
@@ -129,6 +133,8 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
   } else {
     shading.frame_done(frame_done);
   }
+  shading.batches_done(batches_done);
+  rays.batches_done(batches_done);
 
   SC_METHOD(monitor);
   sensitive << sys_clk.posedge_event();
@@ -174,6 +180,9 @@ void Top::monitor() {
   ray_to_shade_level.write(ray_to_shade.level());
   ray_phase.write(rays.phase());
   ray_pass.write(rays.pass());
+  skip_plane_first.write(rays.stream().zFirst);
+  skip_plane_last.write(rays.stream().zLast);
+  skip_warp_bypass.write(ctx.frame >= 0 && ctx.fs.warpBypass);
 }
 
 void Top::progress() {
@@ -206,6 +215,9 @@ void Top::traceTo(sc_trace_file* tf) {
     sc_trace(tf, screen_done, p + "screen_done");
     final_warp->traceTo(tf, p + "final_warp.");
   }
+  sc_trace(tf, skip_plane_first, p + "skip_plane_first");
+  sc_trace(tf, skip_plane_last, p + "skip_plane_last");
+  sc_trace(tf, skip_warp_bypass, p + "skip_warp_bypass");
 }
 
 }  // namespace vr::machine

@@ -73,6 +73,26 @@ void addUprightCost(json& stats, const ViewDecomposition& view, const Formats& f
   stats["warp2d_pixels"] = machine.warp2dPixels;
 }
 
+// What the skipping options saved (Formats::skip): the DSP's plan, the same in every engine.
+void addSkip(json& j, const SkipCounters& s) {
+  j["skip_passes_skipped"] = s.passesSkipped;
+  j["skip_planes_skipped"] = s.planesSkipped;
+  j["skip_columns_skipped"] = s.columnsSkipped;
+  j["skip_rays_leapt"] = s.raysLeapt;
+  j["skip_positions_skipped"] = s.positionsSkipped;
+  j["skip_warp_bypass"] = s.warpBypass ? 1 : 0;
+  j["skip_map_bits"] = s.mapBits;
+  j["skip_map_occupied"] = s.mapOccupied;
+}
+
+// Space leaping's map and logic (model/arch/cost.h), when it is on.
+void addSkipCost(json& j, const ResolvedFormats& f, const std::array<int, 3>& dims) {
+  if (!(f.skip & kSkipSpace)) return;
+  const OccupancyMapCost c = occupancyMapCost(dims, f.skipBrick, f.coordBits);
+  j["skip_map_ram_bits"] = c.ramBits;
+  j["gates_skip_map"] = c.gates;
+}
+
 json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
   json j;
   j["frame"] = f.frame;
@@ -126,6 +146,10 @@ json machineFrameJson(const machine::FrameStats& f, const MachineConfig& c) {
   j["max_samples_per_voxel_ray"] = f.maxSamplesPerVoxelRay;
   j["samples_beyond_two"] = f.beyondTwo;
   j["samples_skipped_paper_pe"] = f.samplesSkipped;
+  addSkip(j, f.skip);
+  j["warp_bypass_columns"] = f.warpBypassColumns;
+  j["ert_rays_stopped"] = f.ertStopped;
+  j["ert_wait_cycles"] = f.ertWaitCycles;
   return j;
 }
 
@@ -185,6 +209,7 @@ std::vector<Image> renderMachine(Engine e, const std::vector<const Volume*>& vol
   stats["ray_array_rows"] = r.sizes.fmt.rayRows;
   stats["ray_array_cols"] = r.sizes.cols;
   addCost(stats, r.sizes.fmt, r.sizes.stages, r.sizes.rows);
+  addSkipCost(stats, r.sizes.fmt, {volumes.front()->nx, volumes.front()->ny, volumes.front()->nz});
   stats["warp_stages"] = r.sizes.stages;
   stats["warp_rows"] = r.sizes.rows;
   addUprightCost(stats, view, formats, r.sizes.rows, o.machine);
@@ -263,11 +288,14 @@ Image renderFrame(Engine e, const Volume& vol, const ViewDecomposition& view, co
     stats["samples_beyond_two"] = as.beyondTwo;
     stats["samples_skipped_paper_pe"] = as.samplesSkipped;
     stats["register_overflows"] = as.registerOverflows;
+    addSkip(stats, as.skip);
+    stats["ert_rays_stopped"] = as.ertStopped;
     stats["ray_passes"] = as.passes;
     stats["ray_width"] = as.rayWidth;
     stats["ray_array_rows"] = as.rayRows;
     stats["ray_array_cols"] = as.rayWidth;
     addCost(stats, as.fmt, as.warpStages, as.rows);
+    addSkipCost(stats, as.fmt, {vol.nx, vol.ny, vol.nz});
     stats["warp_stages"] = as.warpStages;
     stats["warp_rows"] = as.rows;
     addUprightCost(stats, view, formats, as.rows, machine);
