@@ -220,6 +220,8 @@ std::vector<CostLine> finalWarpLines(const Formats& fmt, int side, int pixelsPer
   l.add("scan counter incrementers", Component::fullAdder, 2 * a, dp);
   l.add("scan counter end comparators", Component::equalBit, 2 * a, dp);
   return l.v;
+}
+
 std::vector<CostExtra> accuracyExtras(const ResolvedFormats& fmt) {
   std::vector<CostExtra> x;
   const int k = fmt.vyFracBits, F = fmt.rayFracBits;
