@@ -19,6 +19,10 @@
 #include <cstdint>
 #include <deque>
 #include <systemc>
+#include <utility>
+#include <vector>
+
+#include "model/arch/shortcuts.h"
 
 namespace vr::machine {
 
@@ -35,10 +39,20 @@ class CdcProbe {
   virtual int level() const = 0;
 };
 
+// Every CdcFifo alive, by its interface: the stall counters ask on every idle clock, and a
+// look-up among a few pointers costs far less than the cross-cast (a simulator shortcut).
+inline std::vector<std::pair<const sc_core::sc_interface*, const CdcProbe*>>& cdcRegistry() {
+  static std::vector<std::pair<const sc_core::sc_interface*, const CdcProbe*>> r;
+  return r;
+}
+
 // The probe behind a port bound to a CdcFifo (nullptr for any other channel).
 template <class Port>
 const CdcProbe* cdcProbe(const Port& port) {
-  return dynamic_cast<const CdcProbe*>(port.get_interface());
+  const sc_core::sc_interface* i = port.get_interface();
+  for (const auto& e : cdcRegistry())
+    if (e.first == i) return e.second;
+  return nullptr;
 }
 template <class Port>
 int cdcInSync(const Port& port) {
@@ -68,6 +82,12 @@ class CdcFifo : public sc_core::sc_prim_channel,
         stages_(stages) {
     if (capacity <= 0 || stages < 0 || (stages > 0 && (writerPeriod_ == 0 || readerPeriod_ == 0)))
       SC_REPORT_ERROR("vr/machine", "CdcFifo: bad capacity, stages or clock period");
+    cdcRegistry().emplace_back(static_cast<const sc_core::sc_interface*>(this), this);
+  }
+  ~CdcFifo() override {
+    auto& r = cdcRegistry();
+    for (size_t i = 0; i < r.size(); ++i)
+      if (r[i].second == this) r.erase(r.begin() + long(i));
   }
 
   const char* kind() const override { return "CdcFifo"; }
@@ -102,7 +122,10 @@ class CdcFifo : public sc_core::sc_prim_channel,
     read(value);
     return value;
   }
-  const sc_core::sc_event& data_written_event() const override { return writtenEvent_; }
+  const sc_core::sc_event& data_written_event() const override {
+    watched_ = true;
+    return writtenEvent_;
+  }
 
   // The writer's side.
   int num_free() const override {
@@ -126,7 +149,10 @@ class CdcFifo : public sc_core::sc_prim_channel,
   void write(const T& value) override {
     while (!nb_write(value)) waitForSpace();
   }
-  const sc_core::sc_event& data_read_event() const override { return readEvent_; }
+  const sc_core::sc_event& data_read_event() const override {
+    watched_ = true;
+    return readEvent_;
+  }
 
   // CdcProbe.
   int inSync() const override {
@@ -163,8 +189,11 @@ class CdcFifo : public sc_core::sc_prim_channel,
   }
 
   void update() override {
-    if (readsNow_ > 0) readEvent_.notify(sc_core::SC_ZERO_TIME);
-    if (writesNow_ > 0) {
+    // The events only for a process that can wait on them (the machine's modules poll):
+    // without one, a notification changes nothing but costs a timed entry a write.
+    const bool notify = watched_ || !simulatorShortcuts();
+    if (notify && readsNow_ > 0) readEvent_.notify(sc_core::SC_ZERO_TIME);
+    if (notify && writesNow_ > 0) {
       if (stages_ == 0)
         writtenEvent_.notify(sc_core::SC_ZERO_TIME);
       else  // when the first of this delta's entries becomes visible
@@ -178,12 +207,14 @@ class CdcFifo : public sc_core::sc_prim_channel,
 
   // The blocking calls (the machine's modules are SC_METHODs and never block).
   void waitForEntry() {
+    watched_ = true;
     if (committed_ > visible_ && stages_ > 0)
       sc_core::wait(sc_core::sc_time::from_value(buf_[size_t(visible_)].visibleAt - nowValue()));
     else
       sc_core::wait(writtenEvent_);
   }
   void waitForSpace() {
+    watched_ = true;
     if (stages_ > 0 && !reads_.empty())
       sc_core::wait(sc_core::sc_time::from_value(reads_.front().freeAt - nowValue()));
     else
@@ -206,6 +237,7 @@ class CdcFifo : public sc_core::sc_prim_channel,
   mutable uint64_t returned_ = 0;
   mutable std::deque<Read> reads_;
   sc_core::sc_event writtenEvent_, readEvent_;
+  mutable bool watched_ = false;  // a process asked for an event
 };
 
 }  // namespace vr::machine

@@ -116,6 +116,7 @@ void DoubleBufferedMemory::b_transport(tlm::tlm_generic_payload& trans, sc_time&
       b.readyAt = sc_time_stamp() + delay;
       b.writeEndNs = b.readyAt.to_seconds() * 1e9;
       write_ = -1;
+      filled_.notify(delay);
     }
     return;
   }

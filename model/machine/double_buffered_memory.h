@@ -67,6 +67,8 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   bool reading() const { return reading_; }
   const MemoryLayout& layout() const { return layout_; }
   const sc_core::sc_event& bufferFreed() const { return freed_; }
+  // Notified when a buffer's last write is done (its volume ready to read).
+  const sc_core::sc_event& bufferFilled() const { return filled_; }
 
  private:
   enum class State { Free, Writing, Full, Reading };
@@ -93,7 +95,7 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   SwapAddressGenerator gen_;
   MemoryLayout layout_;
   std::unique_ptr<WriteCounter> writes_;
-  sc_core::sc_event freed_;
+  sc_core::sc_event freed_, filled_;
   // Read side: the column being read and the pool it lands in.
   bool reading_ = false;
   int pass_ = 0, order_ = 0, z_ = 0;

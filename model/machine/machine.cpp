@@ -36,8 +36,8 @@ RunResult run(const std::vector<FrameRequest>& frames, const RunOptions& o) {
     r.frames.push_back(f.stats);
   }
   r.simulatedNs = sc_time_stamp().to_seconds() * 1e9;
-  r.warpEdges = top->warp.edges();
-  r.rayEdges = top->rays.edges();
+  r.warpEdges = top->warp.edges() + top->warp_clk.edgesSkipped();
+  r.rayEdges = top->rays.edges() + top->ray_clk.edgesSkipped();
   r.sysEdges = uint64_t(r.simulatedNs * o.config.sysMHz * 1e-3);
   r.peUpdates = uint64_t(r.sizes.stages) * r.sizes.rows * r.warpEdges +
                 uint64_t(r.sizes.rayRows) * r.sizes.cols * r.rayEdges;

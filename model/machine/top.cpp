@@ -84,6 +84,9 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       ray_to_shade_level("ray_to_shade_level"),
       ray_phase("ray_phase"),
       ray_pass("ray_pass") {
+  // The per-PE modules read their clocks' levels.
+  if (o.rtl)
+    for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->requireLevel();
   rays_done.write(-1);
   frame_done.write(-1);
   frame_index.write(-1);
@@ -114,6 +117,15 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
   shading.rays_done(rays_done);
   shading.frame_done(frame_done);
 
+  // Until the first volume is in the memory no clocked process has anything to do (the
+  // DSP waits for it, and every other stage for the DSP): the clocks start parked and
+  // resume at the first edge the DSP can begin at (a shortcut of the simulator's: the
+  // processes' work on those edges changes nothing; the edge counts add the skipped ones).
+  if (!o.rtl && !o.record)
+    for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->startParked();
+  SC_METHOD(resumeClocks);
+  sensitive << memory.bufferFilled();
+  dont_initialize();
   SC_METHOD(monitor);
   sensitive << sys_clk.posedge_event();
   dont_initialize();
@@ -147,6 +159,10 @@ std::unique_ptr<sc_module> Top::makeRayDatapath(const RayStream& stream) {
   return d;
 }
 
+void Top::resumeClocks() {
+  for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->resumeAt(sc_time_stamp());
+}
+
 void Top::monitor() {
   // The FIFOs' contents (what is in their synchronisers too), from the system clock.
   const int a = mem_to_warp.level(), b = warp_to_ray.level();
@@ -169,6 +185,7 @@ void Top::progress() {
 
 void Top::traceTo(sc_trace_file* tf) {
   traced_ = true;
+  for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->requireLevel();
   const std::string p = std::string(name()) + ".";
   sc_trace(tf, sys_clk, p + "sys_clk");
   sc_trace(tf, warp_clk, p + "warp_clk");

@@ -19,6 +19,7 @@
 #include "model/machine/double_buffered_memory.h"
 #include "model/machine/dsp_initialiser.h"
 #include "model/machine/frame_context.h"
+#include "model/machine/machine_clock.h"
 #include "model/machine/ray_array.h"
 #include "model/machine/screen_buffer.h"
 #include "model/machine/shading_pipeline.h"
@@ -67,7 +68,7 @@ class Top : public sc_core::sc_module {
   const ArraySizes sizes;
   FrameContext ctx;
 
-  sc_core::sc_clock sys_clk, warp_clk, ray_clk;
+  MachineClock sys_clk, warp_clk, ray_clk;  // sc_clocks (machine_clock.h)
   // The clock-domain crossings: asynchronous FIFOs with `sync_stages` flip-flops a pointer.
   CdcFifo<ColumnRef> mem_to_warp, warp_to_ray;
   CdcFifo<BatchRef> ray_to_shade;
@@ -85,8 +86,9 @@ class Top : public sc_core::sc_module {
  private:
   std::unique_ptr<sc_core::sc_module> makeWarpDatapath(const WarpRing& ring);
   std::unique_ptr<sc_core::sc_module> makeRayDatapath(const RayStream& stream);
-  void monitor();   // FIFO levels for the waveform (system clock)
-  void progress();  // a progress line on a terminal
+  void resumeClocks();  // the first volume is in: the parked clocks start
+  void monitor();       // FIFO levels for the waveform (system clock)
+  void progress();      // a progress line on a terminal
   sc_core::sc_signal<int> mem_to_warp_level, warp_to_ray_level, ray_to_shade_level;
   sc_core::sc_signal<int> ray_phase, ray_pass;
   bool traced_ = false;
