@@ -119,6 +119,11 @@ void RayDatapathCycle::enter(RayEntry& e) {
   if (e.hold || e.z < 0) return;  // every ray is past it, or it is the ring's fill lap
   const int cols = s_.cols;
   const int key = e.z * ctx_.lx + ctx_.orderOfX(e.x);
+  const int F = ctx_.fs.fmt.rayFracBits, slots = ctx_.fs.fmt.pvSlots;
+  const bool paperPe = ctx_.fs.fmt.rayPe == RayPeMode::paper;
+  // Every ray waiting here is active, so inside the pass: its load word's constants.
+  const int32_t dx = ctx_.fs.rayDx, dz = ctx_.fs.rayDz;
+  const int pixel0 = ctx_.passFirst(s_.pass);
   // Row by row, the highest PE first: sort by key row * cols + (cols - 1 - x), which is
   // 2 row cols + cols - 1 - id for id = row cols + x (plain integers, no divisions).
   bucket_.clear();
@@ -133,28 +138,27 @@ void RayDatapathCycle::enter(RayEntry& e) {
     const int row = b / cols;
     b = 2 * row * cols + cols - 1 - b;  // back to the id (the map is its own inverse)
   }
-  const int F = ctx_.fs.fmt.rayFracBits;
-  const bool paperPe = ctx_.fs.fmt.rayPe == RayPeMode::paper;
   RayPeCounters counters;
+  RayStreamSlot s;
+  s.valid = true;
+  s.vx = uint16_t(e.x);
+  s.vz = uint16_t(e.z);
   size_t i = 0;
   while (i < bucket_.size()) {
     const int row = bucket_[i] / cols;
-    RayStreamSlot s;
-    s.valid = true;
-    s.vx = uint16_t(e.x);
-    s.vz = uint16_t(e.z);
-    RayRowHit hit;
+    // The slot as it enters this row (no intersections yet); the row's hits, in place.
+    for (int j = 0; j < slots; ++j) s.pv[j].valid = false;
+    RayRowHit& hit = e.hits.emplace_back();
     hit.row = uint16_t(row);
     for (; i < bucket_.size() && bucket_[i] / cols == row; ++i) {
-      const int id = bucket_[i], x = id % cols;
-      const RayLoad w = s_.loadWord(s_.pass, x, row);
-      const RayPeConfig c{w.dx, w.dz, w.pixel, ctx_.lx, ctx_.lz, F, ctx_.fs.fmt.pvSlots, paperPe};
+      const int id = bucket_[i], x = id - row * cols;
+      const RayPeConfig c{dx, dz, uint16_t(pixel0 + x), ctx_.lx, ctx_.lz, F, slots, paperPe};
       RayRegs& ray = rays_[id];
       const int before = hit.count;
       const int taken = rayPeStep(ray, c, s, counters);
       ctx_.stats.maxSamplesPerVoxelRay = std::max(ctx_.stats.maxSamplesPerVoxelRay, taken);
-      int filled = 0;
-      while (filled < ctx_.fs.fmt.pvSlots && s.pv[filled].valid) ++filled;
+      int filled = before;
+      while (filled < slots && s.pv[filled].valid) ++filled;
       for (int j = before; j < filled; ++j) {
         hit.pv[j] = s.pv[j];
         hit.writer[j] = int16_t(x);
@@ -162,7 +166,7 @@ void RayDatapathCycle::enter(RayEntry& e) {
       hit.count = uint8_t(filled);
       if (record_) {
         // The PE's registers change when the slot reaches it: cols - 1 - x edges on.
-        RayLoad after = w;
+        RayLoad after = s_.loadWord(s_.pass, x, row);
         after.ray = ray;
         pending_[id].emplace_back(s_.edge + 1 + (cols - 1 - x), after);
       }
@@ -174,7 +178,7 @@ void RayDatapathCycle::enter(RayEntry& e) {
         }
       }
     }
-    if (hit.count > 0) e.hits.push_back(hit);
+    if (hit.count == 0) e.hits.pop_back();
   }
   ctx_.stats.samples += counters.samples;
   ctx_.stats.samplesLost += counters.samplesLost;
