@@ -39,8 +39,11 @@ struct ShadeJob {
   uint16_t pixel = 0, row = 0;
   int16_t fx = 0, fz = 0;
   ShadingWindow window;
+  // A simulator shortcut (RayArray::skipInertWindows): the sample cannot change its pixel,
+  // so its window was not gathered and the pipeline only counts it.
+  bool inert = false;
   bool operator==(const ShadeJob& o) const {
-    return pixel == o.pixel && row == o.row && fx == o.fx && fz == o.fz &&
+    return pixel == o.pixel && row == o.row && fx == o.fx && fz == o.fz && inert == o.inert &&
            std::memcmp(window.v, o.window.v, sizeof window.v) == 0;
   }
 };

@@ -25,6 +25,7 @@ RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArra
       warp_(warp),
       s_(ctx, rows, cols) {
   batches_.resize(size_t(ctx.config.fifoDepth) + cols + 5);  // the FIFO after it, plus three
+  zeroColumn_.assign(rows, 0);
   for (RayExit& c : exitBuf_) {
     c.va.assign(rows, 0);
     c.vb.assign(rows, 0);
@@ -39,6 +40,13 @@ RayArray::RayArray(const sc_module_name& name, FrameContext& ctx, const WarpArra
 
 void RayArray::beginFrame() {
   frame_ = ctx_.frame;
+  // The largest density no sample is seen at: below the threshold (surface), of zero
+  // opacity up to it (composite); mip sees any density above the pixel's maximum.
+  const ShadingTables& t = ctx_.tables;
+  unseenUpTo_ = -1;
+  if (t.mode == Mode::Surface) unseenUpTo_ = t.threshold - 1;
+  if (t.mode == Mode::Composite)
+    while (unseenUpTo_ < 255 && t.opacity[unseenUpTo_ + 1] == 0) ++unseenUpTo_;
   s_.pass = 0;
   // Enough planes of delay line that a slot's window is still there when it leaves PE 0.
   s_.ringPlanes = 3 + (s_.cols + 3 + ctx_.lx - 1) / ctx_.lx + 1;
@@ -181,26 +189,55 @@ void RayArray::finishColumn(const RayExit& c, const RayExit* a, const RayExit* b
   batchNext_ = (batchNext_ + 1) % int(batches_.size());
   std::vector<ShadeJob>& jobs = batches_[slot];
   jobs.clear();
-  for (const RayRowHit& h : c.hits)
+  // Plane p's column at x + dx - 1 (zeros where there is no neighbour).
+  const uint8_t* plane[3][3];
+  for (int dx = 0; dx < 3; ++dx) {
+    const RayExit* col = side[dx];
+    plane[0][dx] = col ? col->vc.data() : zeroColumn_.data();
+    plane[1][dx] = col ? col->vb.data() : zeroColumn_.data();
+    plane[2][dx] = col ? col->va.data() : zeroColumn_.data();
+  }
+  for (const RayRowHit& h : c.hits) {
+    // The row's window, once for its intersections (rows off the array are zeros).
+    ShadeJob job;
+    job.row = uint16_t(ctx_.streamRowFirst(c.pass) + h.row);
+    const int r = int(h.row);
+    // The densities a sample of this row can have lie in [0, the row's largest voxel of the
+    // window's 3 columns and 3 planes] (the interpolation is convex and uses those only).
+    bool inert[kMaxPvSlots] = {};
+    bool wanted = !screen_;
+    if (screen_) {
+      int rowMax = 0;
+      for (int p = 0; p < 3; ++p)
+        for (int dx = 0; dx < 3; ++dx) rowMax = std::max<int>(rowMax, plane[p][dx][r]);
+      const bool mip = ctx_.tables.mode == Mode::Mip;
+      for (int i = 0; i < h.count; ++i) {
+        const PixelAccum& px = screen_->pixel(h.pv[i].pixel, job.row);
+        inert[i] = px.done || rowMax <= unseenUpTo_ || (mip && rowMax <= px.maxDensity);
+        wanted = wanted || !inert[i];
+      }
+    }
+    if (!wanted) {
+      // No intersection of the row can change its pixel: no window.
+    } else if (r >= 1 && r + 1 < s_.rows) {
+      for (int p = 0; p < 3; ++p)
+        for (int dy = 0; dy < 3; ++dy)
+          for (int dx = 0; dx < 3; ++dx) job.window.v[p][dy][dx] = plane[p][dx][r + dy - 1];
+    } else {
+      for (int dy = 0; dy < 3; ++dy) {
+        if (r + dy - 1 < 0 || r + dy - 1 >= s_.rows) continue;
+        for (int p = 0; p < 3; ++p)
+          for (int dx = 0; dx < 3; ++dx) job.window.v[p][dy][dx] = plane[p][dx][r + dy - 1];
+      }
+    }
     for (int i = 0; i < h.count; ++i) {
-      ShadeJob job;
+      job.inert = inert[i];
       job.pixel = h.pv[i].pixel;
-      job.row = uint16_t(ctx_.streamRowFirst(c.pass) + h.row);
       job.fx = h.pv[i].fx;
       job.fz = h.pv[i].fz;
-      for (int dy = 0; dy < 3; ++dy) {
-        const int row = int(h.row) + dy - 1;
-        if (row < 0 || row >= s_.rows) continue;
-        for (int dx = 0; dx < 3; ++dx) {
-          const RayExit* col = side[dx];
-          if (!col) continue;
-          job.window.v[0][dy][dx] = col->vc[row];
-          job.window.v[1][dy][dx] = col->vb[row];
-          job.window.v[2][dy][dx] = col->va[row];
-        }
-      }
       jobs.push_back(job);
     }
+  }
   out->nb_write(BatchRef{frame_, slot, int(jobs.size())});
   ++wrote;
 }

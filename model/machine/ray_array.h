@@ -20,6 +20,7 @@
 #include "model/machine/frame_context.h"
 #include "model/machine/payloads.h"
 #include "model/machine/ray_datapath.h"
+#include "model/machine/screen_buffer.h"
 #include "model/machine/warp_array.h"
 
 namespace vr::machine {
@@ -50,6 +51,12 @@ class RayArray : public sc_core::sc_module {
   int phase() const { return int(phase_); }
   int pass() const { return s_.pass; }
   const RayStream& stream() const { return s_; }
+  // A shortcut of the simulator's: a job that cannot change its pixel (the pixel is done,
+  // or no density the window can give is seen: below the threshold, of zero opacity, or no
+  // more than the pixel's maximum) goes out marked inert, without its window; the pipeline
+  // counts it and does nothing else. What decides it only grows within a frame, so it holds
+  // when the job issues. nullptr: every window is gathered.
+  void skipInertWindows(const ScreenBuffer* screen) { screen_ = screen; }
 
  private:
   enum class Phase { Idle, Load, Stream, Drain };
@@ -80,6 +87,9 @@ class RayArray : public sc_core::sc_module {
   ColumnRef head_;
   RayExit exitBuf_[3];
   RayExit *p0_ = &exitBuf_[0], *p1_ = &exitBuf_[1], *cur_ = &exitBuf_[2];
+  const ScreenBuffer* screen_ = nullptr;
+  int unseenUpTo_ = -1;              // a window whose densities are all <= this is never seen
+  std::vector<uint8_t> zeroColumn_;  // the window builder's missing neighbour
   std::vector<std::vector<ShadeJob>> batches_;
   int batchNext_ = 0;
 };

@@ -26,6 +26,9 @@ class ScreenBuffer : public sc_core::sc_module {
     pixels_.assign(size_t(ctx.width) * ctx.height, PixelAccum{});
   }
   PixelAccum& at(int pixel, int row) { return pixels_[size_t(row) * width_ + pixel]; }
+  const PixelAccum& pixel(int pixel, int row) const {
+    return pixels_[size_t(row) * width_ + pixel];
+  }
 
   Image image(const FrameContext& ctx) const {
     Image img(ctx.width, ctx.height);

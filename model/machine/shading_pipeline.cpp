@@ -25,7 +25,7 @@ ShadingPipeline::ShadingPipeline(const sc_module_name& name, FrameContext& ctx,
 // One sample, as the arch engine evaluates it: shade only what the mode can use.
 void ShadingPipeline::shade(const ShadeJob& job) {
   PixelAccum& px = screen_.at(job.pixel, job.row);
-  if (px.done) return;
+  if (px.done || job.inert) return;
   const ShadingTables& t = ctx_.tables;
   const int density = windowDensity(job.window, job.fx, job.fz, ctx_.fs.fmt.rayFracBits);
   ctx_.stats.samplesShaded += shadeAndComposite(t, px, density, [&](uint32_t& s, float& gradMag) {

@@ -123,6 +123,7 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
   // processes' work on those edges changes nothing; the edge counts add the skipped ones).
   if (!o.rtl && !o.record)
     for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->startParked();
+  if (!o.rtl && !o.record && simulatorShortcuts()) rays.skipInertWindows(&screen);
   SC_METHOD(resumeClocks);
   sensitive << memory.bufferFilled();
   dont_initialize();
