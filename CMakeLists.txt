@@ -222,6 +222,13 @@ if(NOT VRSIM_SANITIZE)
   add_test(NAME timing_invariants COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/timing_invariants.py
     --vrsim $<TARGET_FILE:vrsim> --n 16 --views 45:45)
   set_tests_properties(timing_invariants PROPERTIES LABELS timing TIMEOUT 600)
+  # The simulator's shortcuts change no image, counter or cycle count: every phantom, a random
+  # volume and brainsmall, every mode, arch and cycle, rendered with VRSIM_NO_SHORTCUTS=1 and
+  # without, compared byte for byte (scripts/shortcuts_check.py; Release only, as the
+  # timing checks: it compares outputs, which the sanitizers do not change).
+  add_test(NAME shortcuts_on_off COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/shortcuts_check.py
+    --vrsim $<TARGET_FILE:vrsim>)
+  set_tests_properties(shortcuts_on_off PROPERTIES LABELS "machine;shortcuts" TIMEOUT 300)
 endif()
 
 # Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must

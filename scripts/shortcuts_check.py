@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""The simulator's shortcuts change nothing (docs/architecture.md, "The simulator's shortcuts").
+
+Renders every phantom (spheres, sphere, box, shepp-logan), a random volume and brainsmall in
+every mode, on arch and cycle, once with the shortcuts on and once with VRSIM_NO_SHORTCUTS=1,
+and compares every image byte and every stats value (wall times left out). Exit 1 on any
+difference, 2 when it cannot run.
+  scripts/shortcuts_check.py --vrsim build/vrsim [--n 20] [--brain PATH]
+"""
+import argparse, filecmp, json, os, random, subprocess, sys, tempfile
+
+WALL = {"wall_s", "render_wall_s", "cycles_per_s", "pe_updates_per_s"}
+
+
+def strip(v):
+    if isinstance(v, dict):
+        return {k: strip(x) for k, x in v.items() if k not in WALL}
+    if isinstance(v, list):
+        return [strip(x) for x in v]
+    return v
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--vrsim", required=True)
+    ap.add_argument("--n", type=int, default=20)
+    ap.add_argument("--brain", default="/usr/share/doc/libvolpack1-dev/examples/brainsmall.den")
+    a = ap.parse_args()
+    if not os.path.exists(a.brain):
+        print("shortcuts_check: no", a.brain, file=sys.stderr)
+        return 2
+    work = tempfile.mkdtemp(prefix="shortcuts_")
+    # A random volume (seeded): every voxel value, no structure.
+    rnd = random.Random(11)
+    n = a.n
+    dims = (n, n - 3, n - 6)
+    with open(os.path.join(work, "random.nhdr"), "w") as f:
+        f.write("NRRD0004\ntype: uint8\ndimension: 3\nsizes: %d %d %d\nencoding: raw\n"
+                "data file: random.raw\n" % dims)
+    with open(os.path.join(work, "random.raw"), "wb") as f:
+        f.write(bytes(rnd.randrange(256) for _ in range(dims[0] * dims[1] * dims[2])))
+    sets = {
+        # One machine renders the phantoms as a series (every frame's stats are kept); the
+        # random volume and brainsmall each need arrays of their own.
+        "phantoms": ["phantom:%s:%d" % (k, n) for k in ("spheres", "sphere", "box", "shepp-logan")],
+        "random": [os.path.join(work, "random.nhdr")],
+        "brain": [a.brain],
+    }
+    views = {"phantoms": ("130", "75"), "random": ("45", "45"), "brain": ("0", "0")}
+    runs = []
+    for engine in ("arch", "cycle"):
+        for mode in ("surface", "composite", "mip"):
+            for name, vols in sets.items():
+                # arch keeps one frame's stats: one run per volume.
+                groups = [[v] for v in vols] if engine == "arch" else [vols]
+                for g in groups:
+                    runs.append((engine, mode, name, g))
+    failures = 0
+    for i, (engine, mode, name, vols) in enumerate(runs):
+        outs = {}
+        for label, env in (("on", {}), ("off", {"VRSIM_NO_SHORTCUTS": "1"})):
+            d = os.path.join(work, "%d_%s" % (i, label))
+            os.makedirs(d)
+            cmd = [a.vrsim, "render", "--engine", engine, "--mode", mode, "--quiet",
+                   "--theta", views[name][0], "--phi", views[name][1],
+                   "--out", os.path.join(d, "img.png"), "--stats", os.path.join(d, "s.json")]
+            if name == "brain":
+                cmd += ["--image-size", "96"]
+            for v in vols:
+                cmd += ["--volume", v]
+            r = subprocess.run(cmd, env=dict(os.environ, **env), capture_output=True, text=True)
+            if r.returncode != 0:
+                print("shortcuts_check: failed:", " ".join(cmd), r.stderr.strip(), file=sys.stderr)
+                return 2
+            outs[label] = d
+        on, off = outs["on"], outs["off"]
+        imgs = sorted(f for f in os.listdir(on) if f.endswith(".png"))
+        if not imgs or imgs != sorted(f for f in os.listdir(off) if f.endswith(".png")):
+            print("images missing:", engine, mode, name)
+            failures += 1
+        for f in imgs:
+            if not filecmp.cmp(os.path.join(on, f), os.path.join(off, f), shallow=False):
+                print("image differs:", engine, mode, name, f)
+                failures += 1
+        sa, sb = (strip(json.load(open(os.path.join(d, "s.json")))) for d in (on, off))
+        for k in sorted(set(sa) | set(sb)):
+            if sa.get(k) != sb.get(k):
+                print("stats differ:", engine, mode, name, k, sa.get(k), "->", sb.get(k))
+                failures += 1
+    print("shortcuts_check: %d renders compared on and off, %d differences" % (len(runs), failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
