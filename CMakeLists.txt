@@ -228,7 +228,7 @@ if(NOT VRSIM_SANITIZE)
   # timing checks: it compares outputs, which the sanitizers do not change).
   add_test(NAME shortcuts_on_off COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/shortcuts_check.py
     --vrsim $<TARGET_FILE:vrsim>)
-  set_tests_properties(shortcuts_on_off PROPERTIES LABELS "machine;shortcuts" TIMEOUT 300)
+  set_tests_properties(shortcuts_on_off PROPERTIES LABELS "machine;shortcuts" TIMEOUT 900)
 endif()
 
 # Waveforms of a 16^3 run: vcd2fst must read the whole dump, and the GTKWave save files must

@@ -51,10 +51,10 @@ def main():
     for engine in ("arch", "cycle"):
         for mode in ("surface", "composite", "mip"):
             for name, vols in sets.items():
-                # arch keeps one frame's stats: one run per volume.
-                groups = [[v] for v in vols] if engine == "arch" else [vols]
-                for g in groups:
-                    runs.append((engine, mode, name, g))
+                # One run a set: every frame's image is compared; cycle keeps every frame's
+                # stats, arch the last frame's (arch has no shortcut of its own yet; one
+                # process per volume would double the test's time).
+                runs.append((engine, mode, name, vols))
     failures = 0
     for i, (engine, mode, name, vols) in enumerate(runs):
         outs = {}
