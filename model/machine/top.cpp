@@ -93,6 +93,9 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       skip_plane_first("skip_plane_first"),
       skip_plane_last("skip_plane_last"),
       skip_warp_bypass("skip_warp_bypass") {
+  // The per-PE modules read their clocks' levels.
+  if (o.rtl)
+    for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->requireLevel();
   rays_done.write(-1);
   screen_done.write(-1);
   frame_done.write(-1);
@@ -136,6 +139,16 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
   shading.batches_done(batches_done);
   rays.batches_done(batches_done);
 
+  // Until the first volume is in the memory no clocked process has anything to do (the
+  // DSP waits for it, and every other stage for the DSP): the clocks start parked and
+  // resume at the first edge the DSP can begin at (a shortcut of the simulator's: the
+  // processes' work on those edges changes nothing; the edge counts add the skipped ones).
+  if (!o.rtl && !o.record)
+    for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->startParked();
+  if (!o.rtl && !o.record && simulatorShortcuts()) rays.skipInertWindows(&screen);
+  SC_METHOD(resumeClocks);
+  sensitive << memory.bufferFilled();
+  dont_initialize();
   SC_METHOD(monitor);
   sensitive << sys_clk.posedge_event();
   dont_initialize();
@@ -169,6 +182,10 @@ std::unique_ptr<sc_module> Top::makeRayDatapath(const RayStream& stream) {
   return d;
 }
 
+void Top::resumeClocks() {
+  for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->resumeAt(sc_time_stamp());
+}
+
 void Top::monitor() {
   // The FIFOs' contents (what is in their synchronisers too), from the system clock.
   const int a = mem_to_warp.level(), b = warp_to_ray.level();
@@ -194,6 +211,7 @@ void Top::progress() {
 
 void Top::traceTo(sc_trace_file* tf) {
   traced_ = true;
+  for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->requireLevel();
   const std::string p = std::string(name()) + ".";
   sc_trace(tf, sys_clk, p + "sys_clk");
   sc_trace(tf, warp_clk, p + "warp_clk");
