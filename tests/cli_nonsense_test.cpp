@@ -238,13 +238,22 @@ TEST_CASE("cli nonsense: a killed sweep leaves no CSV", "[cli][nonsense][sweep]"
     // It did not finish: it was killed, or it reports the signal.
     CHECK(!(WIFEXITED(status) && WEXITSTATUS(status) == 0));
     CHECK_FALSE(fs::exists(out));
-    // A caught signal also removes the temporaries; SIGKILL cannot be caught, and leaves at
-    // most the sweep's temporary folder, never a file named like the CSV.
+    // What may stay is the resume folder of finished rows (s.csv.rows/, docs/architecture.md,
+    // "Sweeps"), each row file whole; never the CSV, nor a temporary named like it.
     for (const auto& name : t.names()) {
       INFO(name);
-      CHECK(name.find("s.csv") == std::string::npos);
-      if (sig != SIGKILL) CHECK((name == "err.txt"));
+      CHECK((name == "err.txt" || name == "s.csv.rows"));
     }
+    if (fs::is_directory(t / "s.csv.rows"))
+      for (const auto& row : fs::directory_iterator(t / "s.csv.rows")) {
+        // Finished rows (row-K.json); SIGKILL may also leave a writer's temporary, which
+        // --resume discards.
+        const std::string f = row.path().filename().string();
+        INFO(f);
+        const bool rowFile =
+            f.rfind("row-", 0) == 0 && f.size() > 5 && f.compare(f.size() - 5, 5, ".json") == 0;
+        CHECK((rowFile || (sig == SIGKILL && f.rfind(".vrtmp-", 0) == 0)));
+      }
     for (const auto& name : t.names()) fs::remove_all(t.path / name);
   }
 }

@@ -498,7 +498,8 @@ void addSweepOptions(CLI::App* sweep, SweepArgs& a) {
                     "Folder the job file's commands write their row files into");
   sweep->add_option("--merge", a.merge,
                     "Join the row files of this folder into --out (the local sweep's CSV)");
-  sweep->add_option("--row", a.row, "Run row K alone into --rows-dir (the job file's commands)");
+  sweep->add_option("--row", a.row, "Run row K alone into --rows-dir (the job file's commands)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 std::vector<SweepKey> parseSweepSets(const std::vector<std::string>& sets) {
