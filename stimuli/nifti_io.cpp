@@ -5,10 +5,13 @@
 // here first, with zlib, and niftilib is only asked to read files that will not fail. A
 // written file is checked the same way before it is renamed into place. niftilib keeps its
 // options in globals, so every call into it holds one mutex.
+#include <fcntl.h>
 #include <nifti/nifti1_io.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -220,7 +223,17 @@ void writeNifti(const std::string& path, const Volume& v) {
     nim->scl_slope = 0.0f;
     nim->scl_inter = 0.0f;
     nim->data = const_cast<uint8_t*>(v.voxels.data());
+    // niftilib prints its own line when a write fails (a full disk): silence stderr for the
+    // write, since the check below reports the failure as vrsim's one line.
+    std::fflush(stderr);
+    const int savedStderr = ::dup(STDERR_FILENO);
+    const int devNull = ::open("/dev/null", O_WRONLY);
+    if (savedStderr >= 0 && devNull >= 0) ::dup2(devNull, STDERR_FILENO);
     nifti_image_write(nim.get());
+    std::fflush(stderr);
+    if (savedStderr >= 0 && devNull >= 0) ::dup2(savedStderr, STDERR_FILENO);
+    if (devNull >= 0) ::close(devNull);
+    if (savedStderr >= 0) ::close(savedStderr);
     nim->data = nullptr;
   }
 

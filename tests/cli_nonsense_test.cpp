@@ -309,9 +309,11 @@ TEST_CASE("cli nonsense: a full disk leaves no CSV and no partial volume", "[cli
       // The sweep's rows fit, its 40-row CSV does not.
       {"sweep --engine arch --set n=6 --set threshold=" + views + " --out " + (t / "s.csv"),
        "s.csv"},
-      // A volume larger than the limit (64^3 bytes of raw NRRD). (NIfTI is refused too, but
-      // niftilib prints a second line of its own: docs/stability.md, "Not done".)
+      // A volume larger than the limit (64^3 bytes of raw NRRD and NIfTI; a 128^3
+      // Shepp-Logan phantom gzips to more than 8 KiB).
       {"phantom --kind sphere --size 64 --out " + (t / "p.nrrd"), "p.nrrd"},
+      {"phantom --kind sphere --size 64 --out " + (t / "p.nii"), "p.nii"},
+      {"phantom --kind shepp-logan --size 128 --out " + (t / "p.nii.gz"), "p.nii.gz"},
   };
   for (const Case& c : cases) {
     INFO(c.args);
