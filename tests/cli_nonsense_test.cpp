@@ -84,7 +84,9 @@ Run runInProcess(const std::string& sub, const Args& args, const std::string& di
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
-  const std::string outPath = dir + "/../nonsense_stdout", errPath = dir + "/../nonsense_stderr";
+  // Beside DIR (whose name holds the process id: other test processes run at the same time),
+  // not in it (the cases check that DIR stays empty).
+  const std::string outPath = dir + ".stdout", errPath = dir + ".stderr";
   std::fflush(stdout);
   std::fflush(stderr);
   std::cout.flush();
