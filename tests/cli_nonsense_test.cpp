@@ -25,6 +25,7 @@
 #include "tests/temp_dir.h"
 
 namespace fs = std::filesystem;
+using vr::test::countLines;
 using vr::test::Run;
 using vr::test::slurpBytes;
 using vr::test::vrsim;
@@ -34,12 +35,6 @@ namespace {
 struct TempDir : vr::test::TempDir {
   TempDir() : vr::test::TempDir("nonsense") {}
 };
-
-long countLines(const std::string& s) {
-  long n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 // Single-quote a word for the shell ("" stays an empty argument).
 std::string shellQuote(const std::string& s) {

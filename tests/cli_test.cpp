@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using vr::test::countLines;
 using vr::test::Run;
 using vr::test::slurpBytes;
 using vr::test::vrsim;
@@ -26,12 +27,6 @@ using vr::test::vrsim;
 struct TempDir : vr::test::TempDir {
   TempDir() : vr::test::TempDir("cli") {}
 };
-
-long countLines(const std::string& s) {
-  long n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 }  // namespace
 

@@ -46,4 +46,11 @@ inline Run vrsim(const std::string& args, const std::filesystem::path& dir) {
   return runBinary(VRSIM_BINARY, args, dir);
 }
 
+// The lines of a program's output (its newline characters).
+inline long countLines(const std::string& s) {
+  long n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
 }  // namespace vr::test
