@@ -315,6 +315,12 @@ if(NOT VRSIM_SANITIZE)
   add_test(NAME timing_skip COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/timing_skip_check.py
     --vrsim $<TARGET_FILE:vrsim> --jobs 2)
   set_tests_properties(timing_skip PROPERTIES LABELS timing TIMEOUT 120)
+  # Early ray termination's interlock: the derived zero-wait condition and the bound on what
+  # it costs, over eight small frames rendered with --skip ert and without
+  # (scripts/timing_ert_check.py; 24 s here, idle).
+  add_test(NAME timing_ert COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/timing_ert_check.py
+    --vrsim $<TARGET_FILE:vrsim> --jobs 2)
+  set_tests_properties(timing_ert PROPERTIES LABELS timing TIMEOUT 180)
   # Monotonic in every faster part, never beating the memory's or the pipelines' rate.
   add_test(NAME timing_invariants COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/timing_invariants.py
     --vrsim $<TARGET_FILE:vrsim> --n 16 --views 45:45)

@@ -270,6 +270,7 @@ def predict(config):
         raise ValueError("pass_planes has %d passes, the frame %d" % (len(plan), passes))
     passes_run = 0
     planes_streamed = 0
+    plane_time_min = math.inf   # the shortest plane a streamed pass takes (us)
     for p in range(passes):
         per = band_planes[p // tiles]
         if plan is not None:
@@ -283,6 +284,7 @@ def predict(config):
         for acc, wds, byt, t_ns in per:
             tm = t_ns / 1000.0
             m = max(tm, warp_plane, plane_slot_ray)
+            plane_time_min = min(plane_time_min, m)
             t_stream += m
             who = "memory" if m == tm else ("warp" if m == warp_plane else "ray")
             limiter_time[who] += m
@@ -336,6 +338,8 @@ def predict(config):
         "ray_passes": passes,
         "ray_passes_run": passes_run,
         "planes_streamed": planes_streamed,
+        "plane_time_min_us": plane_time_min if planes_streamed else None,
+        "plane_turn_ray_us": plane_slot_ray,
         "warp_latency_cycles": warp_latency,
         "bands": bands,
         "tiles": tiles,
