@@ -265,7 +265,13 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
     ShortcutScratch sc;
     for (int row = t; row < height; row += threads) {
       uint8_t* out = &arrayImage[size_t(row) * width];
-      if (shortcut && fs.fmt.rayFracBits == 8)
+      // (the shortcut's closed forms know no gaps inside a pass: such rows walk)
+      bool gaps = false;
+      for (int j = 0; j < width && !gaps; j += fs.fmt.rayWidth)
+        gaps = fs.gapsOf(fs.passOf(row, j)) != nullptr;
+      if (gaps)
+        renderRow(fs, warped, tables, row, out, scratch, rc, shadedHere);
+      else if (shortcut && fs.fmt.rayFracBits == 8)
         renderRowShortcut<8>(fs, warped, tables, activeFrom, row, out, scratch, sc, rc, shadedHere);
       else if (shortcut)
         renderRowShortcut<0>(fs, warped, tables, activeFrom, row, out, scratch, sc, rc, shadedHere);

@@ -57,8 +57,18 @@ struct FrameSetup {
   // Skipping (Formats::skip, model/arch/skip.h): per pass (rowBand x colTiles + colTile) the
   // planes its rays sample, [first, last] (last < first: the pass is skipped); empty: every
   // pass samples every plane. warpBypass: the warp array passes columns straight through.
+  // gap (space leaping, empty when there is none): per plane, 1 where a plane inside
+  // [first, last] is not sampled (the ray array sends its plane header; docs/architecture.md,
+  // "Gaps inside a pass"). The memory streams each sampled plane and the planes beside it.
   struct PassPlanes {
     int first = 0, last = -1;
+    std::vector<uint8_t> gap;
+    bool sampled(int z) const {
+      return z >= first && z <= last && (gap.empty() || !gap[size_t(z)]);
+    }
+    bool header(int z) const { return !gap.empty() && z >= first && z <= last && gap[size_t(z)]; }
+    bool streamed(int z) const { return sampled(z) || sampled(z - 1) || sampled(z + 1); }
+    bool hasGaps() const { return !gap.empty(); }
   };
   std::vector<PassPlanes> passPlanes;
   bool warpBypass = false;
@@ -66,6 +76,11 @@ struct FrameSetup {
   int passOf(int row, int j) const { return (row / fmt.rayRows) * fmt.colTiles + j / fmt.rayWidth; }
   int rayLimitZ(int pass) const {
     return passPlanes.empty() ? dims[2] : passPlanes[size_t(pass)].last + 1;
+  }
+  // The pass's plan, or nullptr when every plane of it is sampled.
+  const PassPlanes* gapsOf(int pass) const {
+    return passPlanes.empty() || !passPlanes[size_t(pass)].hasGaps() ? nullptr
+                                                                    : &passPlanes[size_t(pass)];
   }
 };
 

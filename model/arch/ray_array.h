@@ -55,8 +55,24 @@ inline bool rayInside(const RayRegs& r, int lx, int lz, int fracBits) {
 // 1-bit "stay" flag from the adders' carries; the ray's next voxel is at least a plane on,
 // since dz >= 1/2), folded here into the clock of the hit, which no later compare can tell
 // apart. A third position in the voxel counts in beyondTwo, as today's.
+// A plane header (space leaping: plane vz is not sampled in this pass) steps a ray whose
+// cell is in that plane on without a sample, until it leaves the plane: at most two steps
+// (z_inc >= 1/2 cell), the same two rounds; early ray termination stops it as at a hit.
 inline int rayPeStep(RayRegs& ray, const RayPeConfig& c, RayStreamSlot& slot,
                      RayPeCounters& counters) {
+  if (slot.header) {
+    for (int k = 0; k < 2 && ray.active && cellOf(ray.rz, c.fracBits) == slot.vz; ++k) {
+      if (slot.vz >= c.stopZ) {
+        ray.active = false;
+        ++counters.ertStopped;
+        break;
+      }
+      ray.rx += c.dx;
+      ray.rz += c.dz;
+      ray.active = rayInside(ray, c.lx, c.lz, c.fracBits);
+    }
+    return 0;
+  }
   if (!slot.valid || !ray.active) return 0;
   int taken = 0;
   for (int k = 0; k < 3 && ray.active; ++k) {
@@ -144,6 +160,8 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
     ++scratch.current;
     const int last = std::min(width, first + rayWidth) - 1;
     const int rayLz = fs.rayLimitZ(fs.passOf(row, first));  // lz unless a skip plan trims it
+    // Space leaping's gaps: planes of the pass no ray samples (its plane headers).
+    const FrameSetup::PassPlanes* gaps = fs.gapsOf(fs.passOf(row, first));
     for (int j = last; j >= first; --j) {
       RayRegs ray = fs.rays[size_t(row) * width + j];
       if (ray.active) ++rc.raysActive;
@@ -160,6 +178,10 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
           rc.samples -= uint64_t(k);
           ++rc.ertStopped;
           break;
+        }
+        if (gaps && gaps->gap[size_t(z)]) {  // a plane header steps the ray past
+          --rc.samples;
+          continue;
         }
         const int cell = z * lx + x;
         run = cell == prevCell ? run + 1 : 1;

@@ -93,6 +93,26 @@ bool planeOccupied(const FrameSetup& fs, const std::vector<uint8_t>& rowsOccupie
   return false;
 }
 
+// The positions of the first `count` of a ray's that lie in the pass's gaps (planes of
+// [first, last] not sampled): per run of gap planes [a, b], the steps k with R_z + k z_inc in
+// [a, b + 1) cells (R_z only grows).
+int64_t gapPositions(const RayRegs& ray, int32_t dz, int64_t count,
+                     const FrameSetup::PassPlanes& plan, int F) {
+  auto stepTo = [&](int z) {  // the first step at or past plane z, within [0, count]
+    const int64_t need = (int64_t(z) << F) - ray.rz;
+    return std::min(count, need <= 0 ? 0 : (need + dz - 1) / dz);
+  };
+  int64_t n = 0;
+  for (int z = plan.first; z <= plan.last; ++z) {
+    if (!plan.gap[size_t(z)]) continue;
+    int b = z;
+    while (b + 1 <= plan.last && plan.gap[size_t(b + 1)]) ++b;
+    n += stepTo(b + 1) - stepTo(z);
+    z = b;
+  }
+  return n;
+}
+
 }  // namespace
 
 void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
@@ -128,7 +148,9 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
     sc.mapOccupied = map->occupiedCount();
   }
   fs.passPlanes.resize(size_t(fs.fmt.passes));
-  std::vector<uint8_t> occupied(size_t(lz), 0);
+  std::vector<uint8_t> occupied(size_t(lz), 0), sampled;
+  // Gaps inside a pass need the today PE's two steps a clock (a header is one token).
+  const bool gapsAllowed = fs.fmt.rayPe != RayPeMode::paper;
   for (int p = 0; p < fs.fmt.passes; ++p) {
     const int r0 = (p / fs.fmt.colTiles) * R, r1 = std::min(H, r0 + R) - 1;
     const int j0 = (p % fs.fmt.colTiles) * C, j1 = std::min(W, j0 + C) - 1;
@@ -143,23 +165,37 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
         last = std::max(last, cellOf(int32_t(ray.rz + (k - 1) * fs.rayDz), F));
       }
     // Space: a sample's density interpolates its row of planes z - 1..z + 1, so a plane is
-    // sampled only beside an occupied one.
+    // sampled only beside an occupied one. The sampled planes S are those within the rays'
+    // span; with the `today` PE the planes of the span outside S are the pass's gaps (each
+    // gets a plane header), with the paper PE S is closed to one run (see the docs).
+    FrameSetup::PassPlanes& plan = fs.passPlanes[size_t(p)];
+    plan = FrameSetup::PassPlanes{};
     if (space && first <= last) {
       for (int z = 0; z < lz; ++z)
         occupied[z] = planeOccupied(fs, rowsOccupied, brick, bricksY, z, r0, r1);
-      int a = lz, b = -1;
+      sampled.assign(size_t(lz), 0);
       for (int z = 0; z < lz; ++z)
-        if (occupied[z]) {
-          a = std::min(a, std::max(0, z - 1));
-          b = std::max(b, std::min(lz - 1, z + 1));
-        }
-      first = std::max(first, a);
-      last = std::min(last, b);
+        if (occupied[z])
+          for (int d = -1; d <= 1; ++d)
+            if (z + d >= first && z + d <= last) sampled[size_t(z + d)] = 1;
+      int a = lz, b = -1;
+      for (int z = first; z <= last; ++z)
+        if (sampled[size_t(z)]) a = std::min(a, z), b = std::max(b, z);
+      first = a;
+      last = b;
+      bool gaps = false;
+      for (int z = first; z <= last && gapsAllowed; ++z) gaps = gaps || !sampled[size_t(z)];
+      if (gaps) {
+        plan.gap.assign(size_t(lz), 0);
+        for (int z = first; z <= last; ++z) plan.gap[size_t(z)] = !sampled[size_t(z)];
+      }
     }
-    FrameSetup::PassPlanes& plan = fs.passPlanes[size_t(p)];
-    plan = first <= last ? FrameSetup::PassPlanes{first, last} : FrameSetup::PassPlanes{};
+    if (first <= last) {
+      plan.first = first;
+      plan.last = last;
+    }
     // Every ray of the pass starts at its first plane, by whole steps, and leaves after its
-    // last; the steps it no longer takes are counted.
+    // last; the steps it no longer takes (those in the gaps too) are counted.
     for (int r = r0; r <= r1; ++r)
       for (int j = j0; j <= j1; ++j) {
         RayRegs& ray = fs.rays[size_t(r) * W + j];
@@ -176,7 +212,8 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
         } else {
           ray.active = rayInside(ray, lx, plan.last + 1, F);
         }
-        const int64_t after = raySampleCount(ray, fs.rayDx, fs.rayDz, lx, plan.last + 1, F);
+        int64_t after = raySampleCount(ray, fs.rayDx, fs.rayDz, lx, plan.last + 1, F);
+        if (plan.hasGaps()) after -= gapPositions(ray, fs.rayDz, after, plan, F);
         sc.positionsSkipped += uint64_t(before - after);
         sc.raysLeapt += before != after;
       }
@@ -184,8 +221,12 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
       ++sc.passesSkipped;
       sc.planesSkipped += uint64_t(lz);
     } else {
-      const int s0 = std::max(0, plan.first - 1), s1 = std::min(lz - 1, plan.last + 1);
-      sc.planesSkipped += uint64_t(lz - (s1 - s0 + 1));
+      uint64_t streamed = 0;
+      for (int z = 0; z < lz; ++z) {
+        streamed += plan.streamed(z);
+        sc.headers += plan.header(z);
+      }
+      sc.planesSkipped += uint64_t(lz) - streamed;
     }
   }
   sc.columnsSkipped = sc.planesSkipped * uint64_t(lx);

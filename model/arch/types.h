@@ -48,6 +48,9 @@ constexpr int kMaxPvSlots = 4;
 // also each voxel's V_f (F_a, F_b, F_c: the warp's V_y fraction; 0 without).
 struct RayStreamSlot {
   bool valid = false;
+  // Space leaping's plane header (not a voxel: valid is false): plane vz is not sampled in
+  // this pass, and a ray whose cell is in it steps on without a sample (rayPeStep).
+  bool header = false;
   uint8_t va = 0, vb = 0, vc = 0;
   uint8_t fa = 0, fb = 0, fc = 0;
   uint16_t vx = 0, vz = 0;
@@ -55,7 +58,7 @@ struct RayStreamSlot {
   // Every field, valid or not: an invalid slot still carries voxels (the ring's fill lap),
   // and sc_signal writes only what differs.
   bool operator==(const RayStreamSlot& o) const {
-    if (valid != o.valid) return false;
+    if (valid != o.valid || header != o.header) return false;
     if (va != o.va || vb != o.vb || vc != o.vc || vx != o.vx || vz != o.vz) return false;
     if (fa != o.fa || fb != o.fb || fc != o.fc) return false;
     for (int s = 0; s < kMaxPvSlots; ++s)

@@ -165,7 +165,8 @@ void DoubleBufferedMemory::beginStream() {
 void DoubleBufferedMemory::nextColumn() {
   if (++order_ < ctx_.lx) return;
   order_ = 0;
-  if (++z_ <= ctx_.streamLast(pass_)) return;
+  z_ = ctx_.nextStreamed(pass_, z_);  // space leaping leaves the pass's gaps out
+  if (z_ <= ctx_.streamLast(pass_)) return;
   // The next pass that streams, from its first plane.
   while (++pass_ < ctx_.passes && ctx_.passSkipped(pass_)) {
   }

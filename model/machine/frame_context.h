@@ -122,6 +122,28 @@ struct FrameContext {
     return q.first > q.last ? -1 : std::min(lz - 1, q.last + 1);
   }
   bool passSkipped(int p) const { return streamLast(p) < streamFirst(p); }
+  // Space leaping's gaps inside pass p: whether it streams plane z (a sampled plane or one
+  // beside it), the streamed planes after and before z (streamLast + 1, streamFirst - 1:
+  // none), and whether plane z gets a plane header (inside the rays' span, not sampled).
+  bool streams(int p, int z) const {
+    if (z < streamFirst(p) || z > streamLast(p)) return false;
+    return fs.passPlanes.empty() || fs.passPlanes[size_t(p)].streamed(z);
+  }
+  int nextStreamed(int p, int z) const {
+    const int last = streamLast(p);
+    do ++z;
+    while (z <= last && !streams(p, z));
+    return std::min(z, last + 1);
+  }
+  int prevStreamed(int p, int z) const {
+    const int first = streamFirst(p);
+    do --z;
+    while (z >= first && !streams(p, z));
+    return std::max(z, first - 1);
+  }
+  bool headerPlane(int p, int z) const {
+    return !fs.passPlanes.empty() && fs.passPlanes[size_t(p)].header(z);
+  }
   SkipCounters skip;  // the DSP's plan of this frame
   // Early ray termination: per pixel the plane from which its ray takes no sample (the
   // screen buffer's feedback to the ray PEs; RayPeConfig::kNoStop until opaque).

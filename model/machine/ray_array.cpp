@@ -66,17 +66,21 @@ void RayArray::beginFrame() {
 
 // The load phase is over (the PEs latch the last word at this edge).
 void RayArray::beginPass() {
-  popped_ = emitted_ = 0;
+  popped_ = 0;
   p0_->valid = p1_->valid = cur_->valid = false;
   ringStart_ = s_.edge;
   s_.zFirst = ctx_.streamFirst(s_.pass);
   s_.zLast = ctx_.streamLast(s_.pass);
   s_.rayLz = ctx_.fs.rayLimitZ(s_.pass);
   posPlane_.assign(ctx_.lx, s_.zFirst - 2);
+  // The columns the memory sends (space leaping leaves the gaps out) and the first token:
+  // the ring's fill lap, or the first plane's columns.
+  columnsTotal_ = 0;
+  for (int z = s_.zFirst; z <= s_.zLast; ++z) columnsTotal_ += ctx_.streams(s_.pass, z) * ctx_.lx;
+  startTokens(ctx_.ring ? s_.zFirst - 1 : s_.zFirst);
   finishedKey_ = (s_.zFirst - 1) * ctx_.lx + ctx_.lx - 1;
   planeBatches_.assign(ctx_.lz, 0);
   ertCleared_ = s_.zFirst;
-  nextKey_ = (s_.zFirst - 1) * ctx_.lx;
   positionsDone_ = 0;
   for (int y = 0; y < s_.rows; ++y)
     for (int x = 0; x < s_.cols; ++x)
@@ -107,20 +111,75 @@ void RayArray::storeColumn(const ColumnRef& c) {
   }
 }
 
+void RayArray::startTokens(int z) {
+  tokDone_ = false;
+  tokZ_ = z;
+  tokO_ = ctx_.headerPlane(s_.pass, z) ? -1 : 0;
+}
+
+void RayArray::nextToken() {
+  if (tokO_ >= 0 && tokO_ + 1 < ctx_.lx) {  // the plane's next column
+    ++tokO_;
+    return;
+  }
+  if (tokO_ < 0 && ctx_.streams(s_.pass, tokZ_)) {  // a header's plane streamed for the window
+    tokO_ = 0;
+    return;
+  }
+  // The next plane: its header, or its first column (every plane of the span has one or both).
+  while (++tokZ_ <= s_.zLast) {
+    if (ctx_.headerPlane(s_.pass, tokZ_) || ctx_.streams(s_.pass, tokZ_)) {
+      tokO_ = ctx_.headerPlane(s_.pass, tokZ_) ? -1 : 0;
+      return;
+    }
+  }
+  tokDone_ = true;
+}
+
+// Room for the batch a header's exit may write (the builder finishes the plane before it).
+bool RayArray::headerRoom() {
+  if (out->num_free() - wrote_ - inFlight_ - 1 >= 1) return true;
+  ++ctx_.stats.rayBackpressure;
+  if (out->num_free() + cdcReturning(out) - wrote_ - inFlight_ - 1 >= 1)
+    ++ctx_.stats.syncRayShadeFull;
+  return false;
+}
+
+// A plane header enters every row (space leaping: its plane is not sampled in this pass).
+void RayArray::enterHeader(RayEntry& e) {
+  e.valid = e.header = true;
+  e.hold = false;
+  e.pass = s_.pass;
+  e.x = 0;
+  e.z = tokZ_;
+  e.hits.clear();
+  ++inFlight_;
+  s_.lastHeader = tokZ_;
+  datapath->enter(e);
+  nextToken();
+}
+
 // The stream through the plane delay lines (a row shorter than a plane row): the first
-// plane only enters the delay lines; then each column that arrives completes the slot a
-// plane behind it; the last plane's slots flush without one. A clock without its column,
-// or without room for what the slot may give, is a bubble.
+// plane only enters the delay lines; then each column that arrives completes the slot of
+// the streamed plane before it (its V_a); the last plane's slots flush without one. A
+// plane header takes a clock of its own, without a column. A clock without its column, or
+// without room for what the slot may give, is a bubble.
 void RayArray::streamLine() {
-  const int total = ctx_.lx * (s_.zLast - s_.zFirst + 1);
-  const bool needPop = popped_ < total;
-  const bool needEmit = popped_ >= ctx_.lx;
+  const int lx = ctx_.lx;
+  const bool needEmit = popped_ >= lx && !tokDone_;
+  const bool header = needEmit && tokO_ < 0;
+  const bool needPop = popped_ < columnsTotal_ && !header;
   if (needPop && in->num_available() == 0) {
     ++ctx_.stats.rayStarved;
     if (cdcInSync(in) > 0) ++ctx_.stats.syncWarpRayEmpty;
     return;
   }
-  if (needEmit && !ertReady(s_.zFirst + emitted_ / ctx_.lx)) return;
+  if (needEmit && !ertReady(tokZ_)) return;
+  if (header) {
+    if (headerRoom()) enterHeader(s_.entered[s_.edge % s_.entered.size()]);
+    if (tokDone_) phase_ = Phase::Drain;
+    return;
+  }
   if (needEmit && out->num_free() - wrote_ - inFlight_ - 1 < 1) {
     ++ctx_.stats.rayBackpressure;
     if (out->num_free() + cdcReturning(out) - wrote_ - inFlight_ - 1 >= 1)
@@ -133,30 +192,35 @@ void RayArray::streamLine() {
     storeColumn(c);
     ++popped_;
   }
-  if (needEmit) emit(emitted_++);
-  if (emitted_ == total) phase_ = Phase::Drain;
+  if (needEmit) emit();
+  if (tokDone_) phase_ = Phase::Drain;
 }
 
 // The ring (a row holds a plane row): C + 1 positions (the PEs and the input register) go
-// round, position o < lx carrying column order o; each lap a position takes the next plane
-// (slot (x', z) with V_a the column of plane z + 1 from the warp array, V_b and V_c
-// recirculated), from a fill lap (z = -1) to the last plane. A position whose column has
-// not arrived, or that has no room for its results, holds: its slot goes round again.
+// round, position o < lx carrying column order o; each lap a position takes the next
+// streamed plane (slot (x', z) with V_a the column of the next streamed plane from the warp
+// array, V_b and V_c recirculated), from a fill lap (z = -1) to the last plane. A position
+// whose column has not arrived, or that has no room for its results, holds: its slot goes
+// round again. The empty positions (o >= lx) carry the plane headers, in their turn.
 void RayArray::streamRing() {
   const int P = int(s_.entered.size());
   const int o = int((s_.edge - ringStart_ - 1) % uint64_t(P));
   RayEntry& e = s_.entered[s_.edge % P];
-  if (o >= ctx_.lx || posPlane_[o] >= s_.zLast) return;  // an empty or finished position
-  const int z = posPlane_[o] + 1;
-  const bool needColumn = z + 1 <= s_.zLast;
+  if (o >= ctx_.lx) {  // an empty position: a header's, when it is the header's turn
+    if (!tokDone_ && tokO_ < 0 && ertReady(tokZ_) && headerRoom()) enterHeader(e);
+    return;
+  }
+  if (posPlane_[o] >= s_.zLast) return;  // a finished position
+  const int z = posPlane_[o] < s_.zFirst - 1 ? s_.zFirst - 1 : s_.above(posPlane_[o]);
+  const bool needColumn = z < s_.zLast;
   const int x = ctx_.xOfOrder(o);
   if (needColumn && !haveHead_ && in->num_available() > 0) {
     in->nb_read(head_);
     haveHead_ = true;
   }
-  // Slots enter in stream order: a position whose turn it is not (an earlier slot still
-  // waits for its column) holds, as does one whose column has not arrived.
-  const bool inTurn = z * ctx_.lx + o == nextKey_;
+  // Slots enter in stream order: a position whose turn it is not (an earlier slot or a
+  // header still waits) holds, as does one whose column has not arrived.
+  const bool inTurn = !tokDone_ && tokZ_ == z && tokO_ == o;
   const bool starved = !inTurn || (needColumn && !haveHead_);
   const bool full = z >= s_.zFirst &&
                     (out->num_free() - wrote_ - inFlight_ - 1 < 1 || (!starved && !ertReady(z)));
@@ -169,6 +233,7 @@ void RayArray::streamRing() {
       ++(starved ? ctx_.stats.syncWarpRayEmpty : ctx_.stats.syncRayShadeFull);
     if (z < s_.zFirst) return;  // nothing there yet: an empty position
     e.valid = e.hold = true;    // the slot that just left goes round again
+    e.header = false;
     e.hits.clear();
     ++inFlight_;
     datapath->enter(e);
@@ -179,9 +244,9 @@ void RayArray::streamRing() {
     haveHead_ = false;
   }
   posPlane_[o] = z;
-  ++nextKey_;
+  nextToken();
   e.valid = true;
-  e.hold = false;
+  e.hold = e.header = false;
   e.pass = s_.pass;
   e.x = x;
   e.z = z;
@@ -194,7 +259,10 @@ void RayArray::streamRing() {
 bool RayArray::ertReady(int z) {
   if (!ctx_.ert()) return true;
   const int upTo = z - ctx_.fs.fmt.ertLatency;  // every plane through this one composited
-  while (ertCleared_ <= upTo && finishedKey_ >= ertCleared_ * ctx_.lx + ctx_.lx - 1 &&
+  // (a plane the pass does not stream has no jobs: composited once those before it are)
+  while (ertCleared_ <= upTo &&
+         (!ctx_.streams(s_.pass, ertCleared_) ||
+          finishedKey_ >= ertCleared_ * ctx_.lx + ctx_.lx - 1) &&
          batches_done.read() >= planeBatches_[ertCleared_])
     ++ertCleared_;
   if (ertCleared_ > upTo) return true;
@@ -202,17 +270,18 @@ bool RayArray::ertReady(int z) {
   return false;
 }
 
-// Slot k of the pass enters every row.
-void RayArray::emit(int k) {
+// The next token, a slot (tokZ_, tokO_), enters every row.
+void RayArray::emit() {
   RayEntry& e = s_.entered[s_.edge % s_.entered.size()];
   e.valid = true;
-  e.hold = false;
+  e.hold = e.header = false;
   e.pass = s_.pass;
-  e.z = s_.zFirst + k / ctx_.lx;
-  e.x = ctx_.xOfOrder(k % ctx_.lx);
+  e.z = tokZ_;
+  e.x = ctx_.xOfOrder(tokO_);
   e.hits.clear();
   ++inFlight_;
   datapath->enter(e);
+  nextToken();
 }
 
 // Gather the windows of column c's intersections (a, b: the slots that left before and
@@ -338,6 +407,13 @@ void RayArray::exitStage(int& wrote) {
   if (!e.valid) return;
   --inFlight_;
   if (e.hold) return;  // it goes round again: the builder saw it the first time
+  if (e.header) {
+    // A plane header: the plane before it has ended, so the builder finishes its last
+    // column now (no neighbour after it: the next slot is of a later plane).
+    finishColumn(*p1_, p0_, nullptr, wrote);
+    p0_->valid = p1_->valid = false;
+    return;
+  }
   RayExit& c = *cur_;
   c.valid = true;
   c.pass = e.pass;
@@ -382,6 +458,7 @@ void RayArray::clock() {
   int wrote = 0;
   exitStage(wrote);
   s_.entered[edge % s_.entered.size()].valid = false;
+  s_.entered[edge % s_.entered.size()].header = false;
   datapath->startEdge();
   const bool active = ctx_.frame >= 0 && setup_ready.read();
   if (active && ctx_.frame != frame_) beginFrame();

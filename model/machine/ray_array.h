@@ -68,9 +68,17 @@ class RayArray : public sc_core::sc_module {
   void beginPass();  // the load phase ends: rays in the PEs
   void endPass();    // the pass is over: drained, or skipped by the plan
   void exitStage(int& wrote);
-  void emit(int k);
+  void emit();  // the next token, a slot, enters every row
   void streamLine();  // a plane at a time through the delay lines
   void streamRing();  // a plane a lap round the ring
+  // The stream's tokens in order: per plane its header (a gap inside the pass), then its
+  // columns (a streamed plane). tokZ_, tokO_: the next one (tokO_ -1: the header).
+  void startTokens(int z);
+  void nextToken();
+  bool headerRoom();  // a header may enter: room for the batch its exit may finish
+  void enterHeader(RayEntry& e);
+  int tokZ_ = 0, tokO_ = 0, columnsTotal_ = 0;
+  bool tokDone_ = false;
   void storeColumn(const ColumnRef& c);
   void finishColumn(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote);
   void writeBatch(const RayExit& c, const RayExit* a, const RayExit* b, int& wrote);
@@ -81,13 +89,12 @@ class RayArray : public sc_core::sc_module {
   std::unique_ptr<sc_core::sc_module> datapath_;
   int frame_ = -1, doneFrame_ = -1;
   Phase phase_ = Phase::Idle;
-  int loadStep_ = 0, popped_ = 0, emitted_ = 0, inFlight_ = 0;
+  int loadStep_ = 0, popped_ = 0, inFlight_ = 0;
   int wrote_ = 0;  // batches written at this edge
   // ring: the edge the stream began, each position's last plane, the column read ahead.
   uint64_t ringStart_ = 0;
   std::vector<int> posPlane_;
   int positionsDone_ = 0;
-  int nextKey_ = 0;  // the stream position (z lx + order) of the next slot to enter
   bool haveHead_ = false;
   ColumnRef head_;
   RayExit exitBuf_[3];

@@ -9,7 +9,7 @@ namespace vr::machine {
 using namespace sc_core;
 
 void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst) const {
-  if (z < zFirst || z > zLast)
+  if (z < zFirst || z > zLast || !ctx.streams(pass, z))
     std::fill(dst.begin(), dst.end(), 0);
   else
     std::memcpy(dst.data(), &planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows], rows);
@@ -27,16 +27,22 @@ void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst,
 
 RayStreamSlot RayStream::enteringSlot(const RayEntry& e, int y) const {
   RayStreamSlot s;
+  if (e.header) {  // a plane header: its plane, nothing else
+    s.header = true;
+    s.vz = uint16_t(e.z);
+    return s;
+  }
   s.valid = e.z >= zFirst;  // the ring's fill lap carries the first plane as V_a, no compare
   s.vx = uint16_t(e.x);
   s.vz = uint16_t(std::max(e.z, 0));
-  s.va = delayed(e.z + 1, e.x, y);
+  const int za = above(e.z), zc = below(e.z);
+  s.va = delayed(za, e.x, y);
   s.vb = delayed(e.z, e.x, y);
-  s.vc = delayed(e.z - 1, e.x, y);
+  s.vc = delayed(zc, e.x, y);
   if (!planeFrac.empty()) {
-    s.fa = delayedFrac(e.z + 1, e.x, y);
+    s.fa = delayedFrac(za, e.x, y);
     s.fb = delayedFrac(e.z, e.x, y);
-    s.fc = delayedFrac(e.z - 1, e.x, y);
+    s.fc = delayedFrac(zc, e.x, y);
   }
   return s;
 }
@@ -159,7 +165,10 @@ RayStreamSlot RayDatapathCycle::slotAt(int x, int y) {
 // The rays waiting on the slot's voxel step now, in each row from the highest PE down (the
 // order the slot meets them).
 void RayDatapathCycle::enter(RayEntry& e) {
+  if (e.header) return enterHeader(e);
   if (e.hold || e.z < s_.zFirst) return;  // every ray is past it, or the ring's fill lap
+  // A plane with a header (streamed for the window only): every ray left it at the header.
+  if (ctx_.headerPlane(s_.pass, e.z)) return;
   const int cols = s_.cols;
   const int key = e.z * ctx_.lx + ctx_.orderOfX(e.x);
   const int slot = key % ring_;
@@ -258,11 +267,65 @@ void RayDatapathCycle::enter(RayEntry& e) {
   ctx_.stats.ertStopped += counters.ertStopped;
 }
 
+// A plane header: every ray waiting in its plane (at any column: in the ring, the pass's
+// first voxels or further ahead) steps past it without a sample, as each PE does
+// (rayPeStep), and waits for its next voxel, from the header's plane's last position on.
+void RayDatapathCycle::enterHeader(const RayEntry& e) {
+  const int lx = ctx_.lx, cols = s_.cols, F = ctx_.fs.fmt.rayFracBits;
+  const int lo = e.z * lx, hi = lo + lx - 1;
+  std::vector<int>& ids = headerRays_;
+  ids.clear();
+  // (a ray waiting before the plane is left behind, as at a slot)
+  while (firstNext_ < first_.size() && first_[firstNext_].first <= hi) {
+    if (first_[firstNext_].first >= lo) ids.push_back(first_[firstNext_].second);
+    ++firstNext_;
+  }
+  while (!far_.empty() && far_.front().first <= hi) {
+    std::pop_heap(far_.begin(), far_.end(), std::greater<>());
+    if (far_.back().first >= lo) ids.push_back(far_.back().second);
+    far_.pop_back();
+  }
+  for (int k = lo; k <= hi; ++k) {
+    const int slot = k % ring_;
+    uint64_t* mask = &ringRows_[size_t(slot) * maskWords_];
+    for (int w = 0; w < maskWords_; ++w) {
+      for (uint64_t rows = mask[w]; rows; rows &= rows - 1) {
+        int& head = ringHead_[size_t(slot) * s_.rows + w * 64 + __builtin_ctzll(rows)];
+        for (int id = head; id >= 0; id = next_[size_t(id)]) ids.push_back(id);
+        head = -1;
+      }
+      mask[w] = 0;
+    }
+  }
+  RayPeConfig c{ctx_.fs.rayDx, ctx_.fs.rayDz, 0, lx, s_.rayLz, F, ctx_.fs.fmt.pvSlots, false};
+  const int pixel0 = ctx_.passFirst(s_.pass), row0 = ctx_.streamRowFirst(s_.pass);
+  RayStreamSlot header = s_.enteringSlot(e, 0);
+  RayPeCounters counters;
+  for (const int id : ids) {
+    const int row = id / cols, x = id - row * cols;
+    c.pixel = uint16_t(pixel0 + x);
+    c.stopZ = ctx_.ertStop.empty() ? RayPeConfig::kNoStop
+                                   : ctx_.ertStop[size_t(row0 + row) * ctx_.width + c.pixel];
+    RayRegs& ray = rays_[size_t(id)];
+    rayPeStep(ray, c, header, counters);
+    if (record_) {  // the PE's registers change when the header reaches it
+      RayLoad regs = s_.loadWord(s_.pass, x, row);
+      regs.ray = ray;
+      pending_[size_t(id)].emplace_back(s_.edge + 1 + (cols - 1 - x), regs);
+    }
+    if (!ray.active) continue;
+    const int cx = cellOf(ray.rx, F);
+    const int k = cellOf(ray.rz, F) * lx + ctx_.orderOfX(cx);
+    if (k > hi) wait(id, row, k, hi, hi % ring_);  // else left behind (never: two steps)
+  }
+  ctx_.stats.ertStopped += counters.ertStopped;
+}
+
 // The three planes of the slot's column, whole rows at a time from the delay lines.
 void RayDatapathCycle::leave(const RayEntry& e, RayExit& c) {
-  s_.copyPlane(e.z + 1, e.x, c.va, c.fa);
+  s_.copyPlane(s_.above(e.z), e.x, c.va, c.fa);
   s_.copyPlane(e.z, e.x, c.vb, c.fb);
-  s_.copyPlane(e.z - 1, e.x, c.vc, c.fc);
+  s_.copyPlane(s_.below(e.z), e.x, c.vc, c.fc);
   c.hits = e.hits;
 }
 
@@ -331,7 +394,7 @@ void RayDatapathRtl::loadStep(int pass, int step) {
 // without its intersections.
 void RayDatapathRtl::enter(RayEntry& e) {
   for (int y = 0; y < s_.rows; ++y) {
-    if (!ctx_.ring) {
+    if (!ctx_.ring || e.header) {
       pe_in[y].write(s_.enteringSlot(e, y));
       continue;
     }

@@ -35,6 +35,7 @@ struct RayRowHit {
 struct RayEntry {
   bool valid = false;
   bool hold = false;  // ring: the slot goes round again unchanged (its next column is late)
+  bool header = false;  // space leaping's plane header for plane z (no column, no voxel)
   int pass = 0, x = 0, z = 0;
   std::vector<RayRowHit> hits;
 };
@@ -71,9 +72,14 @@ struct RayStream {
     entered.resize(size_t(k) + 1);
   }
   const RayEntry& enteredAt(uint64_t t) const { return entered[t % entered.size()]; }
-  // Voxel (x, row) of plane z from the delay lines, 0 outside the volume.
+  int lastHeader = -1;  // the plane of the last plane header that entered (the waveform)
+  // The streamed planes beside plane z (a slot's V_a and V_c): z + 1 and z - 1 beside a
+  // sampled plane; across a gap, the plane the stream goes on with (or came from).
+  int above(int z) const { return ctx.nextStreamed(pass, z); }
+  int below(int z) const { return ctx.prevStreamed(pass, z); }
+  // Voxel (x, row) of plane z from the delay lines, 0 outside the volume or the stream.
   uint8_t delayed(int z, int x, int row) const {
-    if (z < zFirst || z > zLast) return 0;
+    if (z < zFirst || z > zLast || !ctx.streams(pass, z)) return 0;
     return planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows + row];
   }
   // V_f of voxel (x, row) of plane z (vyfrac; 0 outside the volume, as a bubble carries:
@@ -135,6 +141,7 @@ class RayDatapathCycle : public sc_core::sc_module, public RayDatapathIf {
 
  private:
   void commitTo(int id, uint64_t edge);
+  void enterHeader(const RayEntry& e);  // every ray in the header's plane steps past it
   // Ray id waits at stream position k: in the ring if k is within its reach, else with the
   // far ones.
   // key: the position entering now, at ring slot `slot`.
@@ -154,6 +161,7 @@ class RayDatapathCycle : public sc_core::sc_module, public RayDatapathIf {
   int ring_ = 0, maskWords_ = 0;
   std::vector<std::pair<int, int>> far_;    // (key, id)
   std::vector<std::pair<int, int>> first_;  // (key, id) of the pass's rays, by key
+  std::vector<int> headerRays_;             // scratch: the rays a header steps
   size_t firstNext_ = 0;
   // record: per PE the registers as of a committed edge and the changes still ahead.
   std::vector<RayLoad> committed_;

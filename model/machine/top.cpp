@@ -92,6 +92,7 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
       ray_pass("ray_pass"),
       skip_plane_first("skip_plane_first"),
       skip_plane_last("skip_plane_last"),
+      skip_header_plane("skip_header_plane"),
       skip_warp_bypass("skip_warp_bypass"),
       ert_rays_stopped("ert_rays_stopped") {
   // The per-PE modules read their clocks' levels.
@@ -200,6 +201,7 @@ void Top::monitor() {
   ray_pass.write(rays.pass());
   skip_plane_first.write(rays.stream().zFirst);
   skip_plane_last.write(rays.stream().zLast);
+  skip_header_plane.write(rays.stream().lastHeader);
   skip_warp_bypass.write(ctx.frame >= 0 && ctx.fs.warpBypass);
   ert_rays_stopped.write(int(ctx.stats.ertStopped));
 }
@@ -237,6 +239,7 @@ void Top::traceTo(sc_trace_file* tf) {
   }
   sc_trace(tf, skip_plane_first, p + "skip_plane_first");
   sc_trace(tf, skip_plane_last, p + "skip_plane_last");
+  sc_trace(tf, skip_header_plane, p + "skip_header_plane");
   sc_trace(tf, skip_warp_bypass, p + "skip_warp_bypass");
   sc_trace(tf, ert_rays_stopped, p + "ert_rays_stopped");
 }

@@ -102,6 +102,7 @@ class Top : public sc_core::sc_module {
   // Skipping (--skip): the planes the ray array's pass streams (first, last) and the warp
   // bypass; the rest of the plan shows as passes that pass without a load.
   sc_core::sc_signal<int> skip_plane_first, skip_plane_last;
+  sc_core::sc_signal<int> skip_header_plane;  // the last plane header's plane (-1: none yet)
   sc_core::sc_signal<bool> skip_warp_bypass;
   // Early ray termination: the rays the PEs have stopped at their pixels' stop planes, this
   // frame (ert_rays_stopped so far).

@@ -68,6 +68,7 @@ RayPeCounters RayArrayRtl::counters() const {
     c.samplesLost += p.counters.samplesLost;
     c.beyondTwo += p.counters.beyondTwo;
     c.skipped += p.counters.skipped;
+    c.ertStopped += p.counters.ertStopped;
   }
   return c;
 }

@@ -48,6 +48,7 @@ inline void traceIntersection(sc_core::sc_trace_file* tf, const Intersection& i,
 inline void traceRayStreamSlot(sc_core::sc_trace_file* tf, const RayStreamSlot& s,
                                const std::string& prefix, const RayPeWidths& w) {
   sc_core::sc_trace(tf, s.valid, prefix + "valid");
+  sc_core::sc_trace(tf, s.header, prefix + "header");
   sc_core::sc_trace(tf, s.va, prefix + "v_a", w.voxel);
   sc_core::sc_trace(tf, s.vb, prefix + "v_b", w.voxel);
   sc_core::sc_trace(tf, s.vc, prefix + "v_c", w.voxel);

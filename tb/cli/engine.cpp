@@ -84,6 +84,7 @@ void addSkip(json& j, const SkipCounters& s) {
   j["skip_columns_skipped"] = s.columnsSkipped;
   j["skip_rays_leapt"] = s.raysLeapt;
   j["skip_positions_skipped"] = s.positionsSkipped;
+  j["skip_headers"] = s.headers;
   j["skip_warp_bypass"] = s.warpBypass ? 1 : 0;
   j["skip_map_bits"] = s.mapBits;
   j["skip_map_occupied"] = s.mapOccupied;
@@ -98,7 +99,8 @@ void addSkipCost(json& j, const ResolvedFormats& f, const std::array<int, 3>& di
 }
 
 // The DSP's plan of the passes (--skip space or bypass): per pass the planes its rays sample,
-// [first, last] (last < first: skipped), computed as every engine's DSP does. The timing model
+// [first, last] (last < first: skipped) and the runs of planes inside it not sampled (the
+// memory streams the sampled planes and those beside them), computed as every engine's DSP does. The timing model
 // (scripts/timing_model.py --pass-planes) takes it as its one input about the plan.
 void addSkipPlan(json& j, const Volume& vol, const ViewDecomposition& view, const RenderParams& p,
                  const Formats& formats) {
@@ -115,7 +117,22 @@ void addSkipPlan(json& j, const Volume& vol, const ViewDecomposition& view, cons
   SkipCounters counters;
   planPasses(fs, &map, counters);
   json plan = json::array();
-  for (const FrameSetup::PassPlanes& q : fs.passPlanes) plan.push_back({q.first, q.last});
+  // A pass with gaps inside: [first, last, [[a, b], ...]], the runs of planes not sampled.
+  for (const FrameSetup::PassPlanes& q : fs.passPlanes) {
+    json pass = {q.first, q.last};
+    if (q.hasGaps()) {
+      json runs = json::array();
+      for (int z = q.first; z <= q.last; ++z) {
+        if (!q.header(z)) continue;
+        int b = z;
+        while (q.header(b + 1)) ++b;
+        runs.push_back({z, b});
+        z = b;
+      }
+      pass.push_back(runs);
+    }
+    plan.push_back(pass);
+  }
   j["skip_plan"] = plan;
 }
 
