@@ -280,6 +280,20 @@ vrsim_machine_test(machine_tb_rtl_skip_bands "rtl" --check rtl --volume spheres 
   --skip-brick 4)
 vrsim_machine_test(machine_tb_rtl_skip_strips "rtl" --check rtl --volume spheres --n 16
   --views 45:45,0:0,200:140 --mode surface --ray-width 7 --skip space,ert,bypass --skip-brick 4)
+# Space leaping's gaps inside a pass (plane headers; two blocks of noise in opposite corners,
+# empty space between them at every view): cycle against arch (with the count of headers
+# and planes left out, and a check that headers occur), rtl against cycle register for
+# register in both stream shapes, with early termination (its interlock across the gaps).
+vrsim_machine_test(machine_tb_skip_gaps "" --volume blobs --n 40 --views quick
+  --mode composite --skip space,ert,bypass --skip-brick 4)
+vrsim_machine_test(machine_tb_skip_gaps_strips "" --volume blobs --n 40 --views quick
+  --mode surface --skip space,ert --skip-brick 4 --ray-width 16)
+vrsim_machine_test(machine_tb_rtl_skip_gaps_bands "rtl" --check rtl --volume blobs --n 20
+  --views 45:45,0:0,130:75,300:60 --mode composite --ray-array 6x0 --skip space,ert,bypass
+  --skip-brick 4)
+vrsim_machine_test(machine_tb_rtl_skip_gaps_strips "rtl" --check rtl --volume blobs --n 20
+  --views 45:45,0:0,200:140,90:90 --mode surface --ray-width 7 --skip space,ert --ert-latency 2
+  --skip-brick 2)
 # Early termination's interlock under pressure (one pipeline, shallow FIFOs, the shortest
 # feedback): against arch, and rtl against cycle.
 vrsim_machine_test(machine_tb_ert_stress "" --volume spheres --n 32 --views quick

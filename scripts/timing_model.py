@@ -31,7 +31,11 @@ config keys (all optional; the defaults are the paper's machine, reading B):
                          model takes about the plan (vrsim's stats `skip_plan`); the clocks
                          it costs are derived here: a pass streams first - 1 .. last + 1
                          (the shading window), a skipped pass is neither loaded nor streamed,
-                         and the DSP decides one value a pass and plane.
+                         and the DSP decides one value a pass and plane. A pass with gaps
+                         (space leaping) is [first, last, [[a, b], ...]], the runs of planes
+                         not sampled: it streams the sampled planes and those beside them,
+                         and each gap plane's header takes a ray clock (delay lines) or rides
+                         an empty position of the ring's lap (C + 1 - lx a lap).
   warp_bypass            the warp array passes columns straight through (--skip bypass when
                          every plane's row map is the identity): its latency is one clock
 """
@@ -270,16 +274,41 @@ def predict(config):
         raise ValueError("pass_planes has %d passes, the frame %d" % (len(plan), passes))
     passes_run = 0
     planes_streamed = 0
+    headers_total = 0
+    header_ray_clocks = 0     # the ray array's clocks the plane headers add
     for p in range(passes):
         per = band_planes[p // tiles]
+        t_headers = 0.0
         if plan is not None:
-            first, last = plan[p]
+            first, last = plan[p][0], plan[p][1]
             if last < first:      # nothing to sample: not loaded, not streamed
                 continue
-            per = per[max(0, first - 1):min(lz - 1, last + 1) + 1]
+            # space leaping's gaps: runs [a, b] of planes of [first, last] not sampled; the
+            # memory streams the sampled planes and the planes beside them
+            gap = set()
+            for a, b in (plan[p][2] if len(plan[p]) > 2 else []):
+                gap.update(range(a, b + 1))
+            sampled = [z for z in range(first, last + 1) if z not in gap]
+            streamed = sorted({z + d for z in sampled for d in (-1, 0, 1) if 0 <= z + d < lz})
+            per = [per[z] for z in streamed]
+            # each gap plane's header: a clock of its own in the delay lines; in the ring a
+            # run of them rides the lap's C + 1 - lx empty positions, a lap for each more
+            headers_total += len(gap)
+            if ring:
+                # the headers before each streamed plane ride the previous plane's lap
+                empty = max(1, C + 1 - lx)
+                clocks = 0
+                for prev, z in zip(streamed, streamed[1:]):
+                    h = sum(1 for g in range(prev + 1, z + 1) if g in gap)
+                    clocks += max(0, -(-h // empty) - 1) * (C + 1)
+                header_ray_clocks += clocks
+                t_headers = clocks / fr
+            else:
+                header_ray_clocks += len(gap)
+                t_headers = len(gap) / fr
         passes_run += 1
         planes_streamed += len(per)
-        t_stream = plane_slot_ray   # the extra plane turn (fill lap / plane delay lines)
+        t_stream = plane_slot_ray + t_headers  # the extra plane turn (fill lap / delay lines)
         for acc, wds, byt, t_ns in per:
             tm = t_ns / 1000.0
             m = max(tm, warp_plane, plane_slot_ray)
@@ -295,7 +324,7 @@ def predict(config):
         mem_ns_total += sum(x[3] for x in per)
         T_passes_coarse += load_drain + max(sum(x[3] for x in per) / 1000.0,
                                             len(per) * warp_plane,
-                                            (len(per) + 1) * plane_slot_ray)
+                                            (len(per) + 1) * plane_slot_ray + t_headers)
 
     # ---- domain busy cycles
     mem_busy_ns = mem_ns_total
@@ -305,6 +334,7 @@ def predict(config):
         ray_busy = passes_run * (C + (C + 1)) + (planes_streamed + passes_run) * (C + 1)
     else:
         ray_busy = passes_run * (C + lx + (C + 1)) + planes_streamed * lx
+    ray_busy += header_ray_clocks
     samples = int(c["samples"] or 0)
     shade_busy = -(-samples // P) if samples else 0
 
@@ -336,6 +366,7 @@ def predict(config):
         "ray_passes": passes,
         "ray_passes_run": passes_run,
         "planes_streamed": planes_streamed,
+        "plane_headers": headers_total,
         "warp_latency_cycles": warp_latency,
         "bands": bands,
         "tiles": tiles,

@@ -6,7 +6,8 @@ model gets the configuration, the scene statistic `samples` and the DSP's plan (
 per pass the planes its rays sample; `skip_warp_bypass`), and derives the clocks itself.
 Checks per configuration:
   - the DSP's set-up clocks equal exactly (the plan adds one value a pass and plane),
-  - the passes that run (not skipped) equal exactly,
+  - the passes that run (not skipped) equal exactly, and so do the plane headers (space
+    leaping's gaps inside a pass; the `blobs` cases must have some),
   - the read accesses lie within the model's margin-0 and margin-2 predictions,
   - the frame time lies in [coarse model, margin 0 - slack, plane model, margin 2 + slack]
     (+ the shading time when the samples can burst: a "shade" verdict), the slack of
@@ -43,7 +44,29 @@ SMALL = [
     ("spheres", 32, "45:45", "space", ["--ray-array", "48x12"]),
     ("spheres", 32, "0:0", "space,bypass", ["--ray-array", "48x12"]),
     ("box", 64, "0:0", "space,bypass", ["--ray-array", "16x96", "--mem-word-bits", "32"]),
+    # space leaping's gaps inside a pass (two blocks in opposite corners: plane headers)
+    ("blobs", 48, "45:45", "space", ["--ray-array", "8x72", "--skip-brick", "4"]),
+    ("blobs", 48, "130:75", "space", ["--ray-array", "8x72", "--skip-brick", "4"]),
+    ("blobs", 48, "20:10", "space", ["--ray-array", "48x12", "--skip-brick", "4"]),
+    ("blobs", 48, "0:0", "space,bypass", ["--ray-array", "48x12", "--skip-brick", "4"]),
 ]
+
+
+def blobs(n, path):
+    """Two blocks of noise in opposite corners of an n^3 volume (NRRD), empty space between
+    them along every axis: space leaping leaves gaps inside the passes."""
+    import random
+    rng = random.Random(1)
+    v = bytearray(n * n * n)
+    e = n // 4
+    for lo in (1, n - 1 - e):
+        for z in range(lo, lo + e):
+            for y in range(lo, lo + e):
+                for x in range(lo, lo + e):
+                    v[(z * n + y) * n + x] = rng.randrange(256)
+    with open(path, "wb") as f:
+        f.write(("NRRD0004\ntype: uint8\ndimension: 3\nsizes: %d %d %d\nencoding: raw\n\n"
+                 % (n, n, n)).encode() + bytes(v))
 
 
 def tolerance(p, mc):
@@ -65,7 +88,11 @@ def run_one(vrsim, case, tmp):
     th, ph = view.split(":")
     fd, stats = tempfile.mkstemp(suffix=".json", dir=tmp)
     os.close(fd)
-    cmd = [vrsim, "render", "--engine", "cycle", "--volume", "phantom:%s:%d" % (vol, n),
+    volume = "phantom:%s:%d" % (vol, n)
+    if vol == "blobs":
+        volume = stats[:-5] + ".nrrd"
+        blobs(n, volume)
+    cmd = [vrsim, "render", "--engine", "cycle", "--volume", volume,
            "--theta", th, "--phi", ph, "--skip", skip, "--stats", stats,
            "--out", stats[:-5] + ".png"] + extra
     r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -94,6 +121,11 @@ def run_one(vrsim, case, tmp):
     run = st["ray_passes"] - st["skip_passes_skipped"]
     if run != p["ray_passes_run"]:
         problems.append("passes run: sim %d, model %d" % (run, p["ray_passes_run"]))
+    if st.get("skip_headers", 0) != p["plane_headers"]:
+        problems.append("plane headers: sim %d, model %d" % (st.get("skip_headers", 0),
+                                                             p["plane_headers"]))
+    if vol == "blobs" and st.get("skip_headers", 0) == 0:
+        problems.append("no gap inside a pass (the case tests nothing)")
     acc = st["mem_accesses_read"]
     if not p0["mem_accesses_read"] <= acc <= p2["mem_accesses_read"]:
         problems.append("read accesses %d outside %d..%d" % (acc, p0["mem_accesses_read"],

@@ -118,8 +118,23 @@ class Scoreboard : public sc_module {
   machine::Top &a_, &b_;
 };
 
+// Two blocks of noise in opposite corners, empty space between them along every axis (space
+// leaping's gaps inside a pass, at every view).
+Volume blobsVolume(int n, unsigned seed) {
+  Volume v(n, std::max(2, n - 3), std::max(2, n * 2 / 3));
+  std::mt19937 rng(seed);
+  for (int b = 0; b < 2; ++b)
+    for (int z = 0; z < v.nz / 4 + 1; ++z)
+      for (int y = 0; y < v.ny / 4 + 1; ++y)
+        for (int x = 0; x < v.nx / 4 + 1; ++x)
+          v.at(b ? v.nx - 1 - x : x + 1, b ? v.ny - 1 - y : y + 1, b ? v.nz - 1 - z : z + 1) =
+              uint8_t(rng());
+  return v;
+}
+
 Volume makeVolume(const std::string& kind, int n, unsigned seed) {
   if (kind == "random") return tb::randomNonCubicVolume(n, seed);
+  if (kind == "blobs") return blobsVolume(n, seed);
   if (kind == "brainsmall")
     return readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den");
   return makePhantom(kind, {n, n, n}, PhantomOptions{});
@@ -151,6 +166,7 @@ TEST_CASE("machine: every frame equals arch, bit for bit", "[machine]") {
   tb::simulate();
   const auto& done = g->cycle->frames();
   REQUIRE(done.size() == g->frames.size());
+  uint64_t headers = 0;  // space leaping's plane headers, every frame
   for (size_t k = 0; k < g->frames.size(); ++k) {
     const machine::FrameRequest& f = g->frames[k];
     arch::Stats as;
@@ -175,7 +191,15 @@ TEST_CASE("machine: every frame equals arch, bit for bit", "[machine]") {
     CHECK(s.samplesShaded == as.samplesShaded);
     CHECK(s.ertStopped == as.ertStopped);
     CHECK(s.maxSamplesPerVoxelRay == as.maxSamplesPerVoxelRay);
+    CHECK(s.skip.headers == as.skip.headers);
+    CHECK(s.skip.planesSkipped == as.skip.planesSkipped);
+    headers += s.skip.headers;
   }
+  // The blobs leave gaps inside the passes for space leaping (with the today PE): else this
+  // would not test them.
+  if (g->volume == "blobs" && (g->options.formats.skip & kSkipSpace) &&
+      g->options.formats.rayPe != RayPeMode::paper)
+    CHECK(headers > 0);
 }
 
 TEST_CASE("machine: every frame within the measured bound of golden", "[machine][golden]") {
@@ -346,6 +370,9 @@ void summarise(const Setup& setup) {
               << fr[0].warpStarved << " back-pressured " << fr[0].warpBackpressure
               << ", ray starved " << fr[0].rayStarved << " back-pressured "
               << fr[0].rayBackpressure;
+  uint64_t headers = 0;
+  for (const machine::FrameStats& f : fr) headers += f.skip.headers;
+  if (headers > 0) std::cout << "; space leaping's plane headers " << headers;
   if (setup.rtl)
     std::cout << "; " << setup.warpChecks << " warp and " << setup.rayChecks
               << " ray PE registers compared";
@@ -361,7 +388,7 @@ int sc_main(int argc, char* argv[]) {
   bench.name = "machine_tb";
   bench.options = {
       tb::option("--check", setup.check, "arch|rtl", "what to check (arch)"),
-      tb::option("--volume", setup.volume, "kind", "spheres, brainsmall, random, box"),
+      tb::option("--volume", setup.volume, "kind", "spheres, brainsmall, random, blobs, box"),
       tb::option("--n", setup.n, "n", "phantom size (default 40)"),
       tb::option("--series", setup.series, "three different volumes, each at every view"),
       tb::option("--views", setup.views, "list", "paper, quick (default), sweep or T:P,..."),
