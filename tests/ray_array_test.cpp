@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <map>
+#include <random>
 #include <tuple>
 
 #include "model/arch/memory.h"
@@ -143,6 +144,62 @@ TEST_CASE("ray_array: row walk equals the PEs stepped voxel by voxel", "[ray]") 
   CHECK(rowsChecked > 1000);
   CHECK(samplesChecked > 100000);
   CHECK(skippedChecked > 1000);  // the paper's PE met second samples and skipped them
+}
+
+// Space leaping's gaps: random planes of each pass not sampled (each gets a plane header; a
+// ray may start inside a gap), the PEs stepped through headers and the planes streamed
+// against walkRow, which leaves those samples out.
+TEST_CASE("ray_array: row walk equals the PEs with plane headers for the gaps", "[ray][skip]") {
+  std::mt19937 rng(5);
+  long rowsChecked = 0, headerSteps = 0;
+  for (double theta = 0; theta < 360; theta += 45)
+    for (double phi : {0.0, 30.0, 45.0, 90.0, 140.0})
+      for (Formats f : {Formats{}, Formats{0, 0, 16, 6, 1, 12, 12, 16, 4}}) {
+        FrameSetup fs = rayFrame(theta, phi, {11, 7, 13}, 17, f);
+        const int lz = fs.dims[2];
+        fs.passPlanes.resize(size_t(fs.fmt.passes));
+        for (FrameSetup::PassPlanes& q : fs.passPlanes) {
+          q.first = 0;
+          q.last = lz - 1;
+          q.gap.assign(size_t(lz), 0);
+          for (int z = 0; z < lz; ++z) q.gap[size_t(z)] = rng() % 3 == 0;
+        }
+        RowScratch scratch(size_t(fs.dims[0]) * fs.dims[2]);
+        for (int row = 0; row < fs.height; ++row) {
+          std::map<int, std::vector<Event>> walked, streamed;
+          RowCounters rc, all;
+          walkRow(
+              fs, row, scratch, rc,
+              [&](int j, int x, int z, int fx, int fz, bool kept) {
+                if (kept) walked[j].emplace_back(x, z, fx, fz);
+                return true;
+              },
+              [](int) {});
+          RayPeCounters pc;
+          streamRowThroughPes(fs, row, pc, [&](const RayStreamSlot& s) {
+            for (int k = 0; k < kMaxPvSlots; ++k)
+              if (s.pv[k].valid)
+                streamed[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
+          });
+          INFO("theta " << theta << " phi " << phi << " row " << row);
+          REQUIRE(walked == streamed);
+          REQUIRE(rc.samples == pc.samples);
+          REQUIRE(rc.samplesLost == pc.samplesLost);
+          REQUIRE(pc.beyondTwo == 0);
+          // Every sample in a gap plane is left out (none is taken there).
+          for (const auto& [j, events] : walked)
+            for (const Event& e : events)
+              REQUIRE(fs.passPlanes[size_t(fs.passOf(row, j))].sampled(std::get<1>(e)));
+          FrameSetup plain = fs;
+          plain.passPlanes.clear();
+          walkRow(plain, row, scratch, all, [](int, int, int, int, int, bool) { return true; },
+                  [](int) {});
+          headerSteps += long(all.samples - rc.samples);
+          ++rowsChecked;
+        }
+      }
+  CHECK(rowsChecked > 500);
+  CHECK(headerSteps > 10000);  // headers met rays in their planes
 }
 
 TEST_CASE("ray_array: the paper's PE takes a ray's first sample in each voxel", "[ray]") {

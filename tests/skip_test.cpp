@@ -9,6 +9,7 @@
 #include <random>
 
 #include "model/arch/arch.h"
+#include "model/arch/ray_array.h"
 #include "stimuli/errors.h"
 #include "stimuli/phantom_kind.h"
 #include "stimuli/volume_io.h"
@@ -30,6 +31,44 @@ Volume sparseVolume(int nx, int ny, int nz, unsigned seed) {
           v.at(x, y, z) = uint8_t(rng());
   }
   return v;
+}
+
+// Two blocks of noise in opposite corners, empty space between them along every axis.
+Volume blobsVolume(int nx, int ny, int nz, unsigned seed) {
+  Volume v(nx, ny, nz);
+  std::mt19937 rng(seed);
+  for (int b = 0; b < 2; ++b)
+    for (int z = 0; z < nz / 4; ++z)
+      for (int y = 0; y < ny / 4; ++y)
+        for (int x = 0; x < nx / 4; ++x)
+          v.at(b ? nx - 1 - x : x + 1, b ? ny - 1 - y : y + 1, b ? nz - 1 - z : z + 1) =
+              uint8_t(rng());
+  return v;
+}
+
+// The ray positions of a frame that fall in its passes' gaps (the plan's own count, from
+// the plan and the moved rays: the header steps).
+uint64_t gapPositionsOf(const Volume& vol, const ViewDecomposition& vd, const RenderParams& p,
+                        const Formats& f) {
+  const LimitedVolume limited = storeSwapped(vol, vd.swap);
+  OccupancyMap map;
+  buildOccupancy(limited, occupancyClasses(p, f), f.skipBrick, map);
+  FrameSetup fs = initialiseFrame(vd, limited.dims, p.width > 0 ? p.width : defaultImageSize(vol),
+                                  p.height > 0 ? p.height : defaultImageSize(vol), f);
+  SkipCounters c;
+  planPasses(fs, &map, c);
+  uint64_t n = 0;
+  const int F = fs.fmt.rayFracBits;
+  for (int row = 0; row < fs.height; ++row)
+    for (int j = 0; j < fs.width; ++j) {
+      const FrameSetup::PassPlanes* q = fs.gapsOf(fs.passOf(row, j));
+      if (!q) continue;
+      RayRegs r = fs.rays[size_t(row) * fs.width + j];
+      for (int64_t k = raySampleCount(r, fs.rayDx, fs.rayDz, fs.dims[0], q->last + 1, F); k > 0;
+           --k, r.rx += fs.rayDx, r.rz += fs.rayDz)
+        n += q->header(cellOf(r.rz, F));
+    }
+  return n;
 }
 
 }  // namespace
@@ -101,12 +140,14 @@ TEST_CASE("skip: space leaping and the bypass change no pixel", "[skip]") {
   scenes.push_back({"shepp-logan", makePhantom("shepp-logan", {36, 30, 26}, PhantomOptions{}), 60,
                     TransferFunction{40, 160, 0.2f}});
   scenes.push_back({"sparse", sparseVolume(29, 23, 31, 7), 128, phantomTf});
+  scenes.push_back({"blobs", blobsVolume(30, 26, 34, 9), 128, phantomTf});
   scenes.push_back({"brainsmall",
                     readVolume("/usr/share/doc/libvolpack1-dev/examples/brainsmall.den"), 40,
                     TransferFunction{24, 96, 0.2f}});
   const std::vector<std::pair<double, double>> views = {{0, 0},    {45, 45}, {130, 75}, {200, 140},
                                                         {300, 60}, {90, 90}, {30, 178}};
   uint64_t positionsSkipped = 0, passesSkipped = 0, bypassed = 0;
+  uint64_t headers = 0, gapPlanes = 0, gapPositions = 0;  // space leaping inside a pass
   for (const Scene& sc : scenes)
     for (Mode mode : {Mode::Surface, Mode::Composite, Mode::Mip})
       for (int shape = 0; shape < 2; ++shape)
@@ -140,6 +181,9 @@ TEST_CASE("skip: space leaping and the bypass change no pixel", "[skip]") {
           CHECK(b.samples + b.samplesSkipped + b.skip.positionsSkipped ==
                 a.samples + a.samplesSkipped);
           positionsSkipped += b.skip.positionsSkipped;
+          headers += b.skip.headers;
+          gapPlanes += b.skip.gapPlanesSkipped;
+          gapPositions += gapPositionsOf(sc.vol, vd, p, on);
           passesSkipped += b.skip.passesSkipped;
           bypassed += b.skip.warpBypass;
         }
@@ -147,6 +191,11 @@ TEST_CASE("skip: space leaping and the bypass change no pixel", "[skip]") {
   CHECK(positionsSkipped > 0);
   CHECK(passesSkipped > 0);
   CHECK(bypassed > 0);
+  // Gaps inside passes occurred: planes not sampled (headers), planes not streamed, and
+  // positions the PEs stepped past at a header.
+  CHECK(headers > 0);
+  CHECK(gapPlanes > 0);
+  CHECK(gapPositions > 0);
 }
 
 // Early ray termination: a pixel that is done (opaque, a surface hit, MIP at 255) stops its

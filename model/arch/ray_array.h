@@ -214,13 +214,17 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
 }
 
 // The same row stepped PE by PE: the voxels of every plane stream through the row's PEs
-// (columns in the order the memory reads them) and each PE steps its ray with rayPeStep.
-// Calls emit(slot) for each slot leaving the row (towards the shading stage).
+// (columns in the order the memory reads them) and each PE steps its ray with rayPeStep;
+// with a skip plan a pass streams its planes only (a sampled plane and those beside it),
+// each gap plane's header before them. Calls emit(slot) for each slot leaving the row
+// (towards the shading stage).
 template <class Emit>
 void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters, Emit&& emit) {
-  const int lx = fs.dims[0], lz = fs.dims[2], width = fs.width, rayWidth = fs.fmt.rayWidth;
+  const int lx = fs.dims[0], width = fs.width, rayWidth = fs.fmt.rayWidth;
   for (int first = 0; first < width; first += rayWidth) {
     const int last = std::min(width, first + rayWidth) - 1;
+    const int pass = fs.passOf(row, first), lz = fs.rayLimitZ(pass);
+    const FrameSetup::PassPlanes* plan = fs.passPlanes.empty() ? nullptr : &fs.passPlanes[pass];
     std::vector<RayRegs> rays(fs.rays.begin() + size_t(row) * width + first,
                               fs.rays.begin() + size_t(row) * width + last + 1);
     std::vector<RayPeConfig> cfg(rays.size());
@@ -228,7 +232,15 @@ void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters,
       cfg[j - first] =
           RayPeConfig{fs.rayDx, fs.rayDz, uint16_t(j),     lx, lz, fs.fmt.rayFracBits,
                       fs.fmt.pvSlots, fs.fmt.rayPe == RayPeMode::paper};
-    for (int z = 0; z < lz; ++z)
+    for (int z = 0; z < fs.dims[2]; ++z) {
+      if (plan && plan->header(z)) {
+        RayStreamSlot header;
+        header.header = true;
+        header.vz = uint16_t(z);
+        for (int j = last; j >= first; --j)
+          rayPeStep(rays[j - first], cfg[j - first], header, counters);
+      }
+      if (plan && !plan->streamed(z)) continue;
       for (int k = 0; k < lx; ++k) {
         RayStreamSlot slot;
         slot.valid = true;
@@ -238,6 +250,7 @@ void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters,
           rayPeStep(rays[j - first], cfg[j - first], slot, counters);
         emit(slot);
       }
+    }
   }
 }
 

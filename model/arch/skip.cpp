@@ -225,6 +225,7 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
       for (int z = 0; z < lz; ++z) {
         streamed += plan.streamed(z);
         sc.headers += plan.header(z);
+        sc.gapPlanesSkipped += plan.header(z) && !plan.streamed(z);
       }
       sc.planesSkipped += uint64_t(lz) - streamed;
     }

@@ -55,6 +55,7 @@ struct SkipCounters {
   uint64_t raysLeapt = 0;                 // rays whose start the plan moved on, or made inactive
   uint64_t positionsSkipped = 0;          // ray steps no PE takes (each would be a sample today)
   uint64_t headers = 0;                   // plane headers sent (a plane inside a pass not sampled)
+  uint64_t gapPlanesSkipped = 0;          // of planesSkipped, those inside a pass's span (gaps)
   bool warpBypass = false;                // the warp array is bypassed this frame
   uint64_t mapBits = 0, mapOccupied = 0;  // the occupancy map's size and set bits
 };

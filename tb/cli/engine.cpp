@@ -85,6 +85,7 @@ void addSkip(json& j, const SkipCounters& s) {
   j["skip_rays_leapt"] = s.raysLeapt;
   j["skip_positions_skipped"] = s.positionsSkipped;
   j["skip_headers"] = s.headers;
+  j["skip_gap_planes_skipped"] = s.gapPlanesSkipped;
   j["skip_warp_bypass"] = s.warpBypass ? 1 : 0;
   j["skip_map_bits"] = s.mapBits;
   j["skip_map_occupied"] = s.mapOccupied;
