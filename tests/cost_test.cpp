@@ -221,13 +221,20 @@ TEST_CASE("cost: the accuracy options' extras", "[cost][accuracy]") {
 // (coordBits + 1 bits), its comparator against V_z, the feedback's load (a pixel-column match
 // against the PE's pixel register and a load/hold multiplexer) and three gates; at the paper's
 // formats (coordBits 8, 384 pixel columns: 9 bits) 9 x 6 + 9 x 4 + 9 x 3.5 + 9 x 2.5 + 3 = 147 GE.
-// Nothing in the warp array; space and bypass add nothing to the PEs.
+// Nothing in the warp array; bypass adds nothing to the PEs, space its plane header's bit
+// and three gates (the today PE: 6 + 3 = 9 GE; the paper PE has no gaps).
 TEST_CASE("cost: early ray termination's extras", "[cost][skip]") {
   const GateTable t;
   ResolvedFormats f = paperFormats();
   CHECK(skipExtras(f).empty());
-  f.skip = kSkipSpace | kSkipBypass;
+  f.skip = kSkipBypass;
   CHECK(skipExtras(f).empty());
+  f.skip = kSkipSpace | kSkipBypass;
+  CHECK(extraGates(skipExtras(f), CostSite::rayPe) == Approx(t.flipFlop + 3));
+  CHECK(extraGates(skipExtras(f), CostSite::rayPe) == Approx(9.0));
+  f.rayPe = RayPeMode::paper;
+  CHECK(skipExtras(f).empty());
+  f.rayPe = RayPeMode::today;
   const ArrayCost a = arrayCost(f, 256, 384, 40, 384, RayPeKind::today);
   f.skip = kSkipErt;
   const std::vector<CostExtra> x = skipExtras(f);

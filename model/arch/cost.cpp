@@ -258,6 +258,15 @@ std::vector<CostExtra> accuracyExtras(const ResolvedFormats& fmt) {
 
 std::vector<CostExtra> skipExtras(const ResolvedFormats& fmt) {
   std::vector<CostExtra> x;
+  if ((fmt.skip & kSkipSpace) && fmt.rayPe != RayPeMode::paper) {
+    // Space leaping's plane header (the today PE): one more bit in the stream register, and
+    // at a header the step enable from the V_z compare alone (the V_x compare bypassed) with
+    // the slot write gated off.
+    x.push_back({"space: header bit of the stream register", CostSite::rayPe,
+                 Component::flipFlop, 1.0});
+    x.push_back({"space: header step enable, V_x bypass, slot write gate", CostSite::rayPe,
+                 Component::logicGate, 3.0});
+  }
   if (!(fmt.skip & kSkipErt)) return x;
   const RayPeWidths w = rayPeWidths(fmt);
   // The stop plane z + L of the PE's pixel: a plane index past the volume (z + L < 2 lz) and
@@ -337,7 +346,10 @@ OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int
     indexBits += bitsFor(bricks);
   }
   lowBits = bitsFor(brick);
-  c.ramBits = 2 * c.mapBits + 256;
+  // Both maps, the classification table, and the pass's plane mask (sampled, streamed: two
+  // bits a plane, which the DSP writes with the pass's rays; the memory skips the planes not
+  // streamed, the ray array's control sends a header for each not sampled).
+  c.ramBits = 2 * c.mapBits + 256 + 2 * uint64_t(dims[2]);
   const int indexPerAxis = (indexBits + 2) / 3;
   c.lines = {
       {"face detectors (low address bits == 0, == B-1), 3 axes", Component::equalBit,
@@ -347,6 +359,8 @@ OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int
       {"bank enables: class bit and faces, 8 banks", Component::logicGate, 8.0 * 4},
       {"read side: first and last plane registers", Component::flipFlop, 2.0 * coordBits},
       {"read side: last plane comparator", Component::equalBit, double(coordBits)},
+      {"plane mask: header and skip decode (mask bits, span, token select)",
+       Component::logicGate, 4.0},
   };
   for (const MapCostLine& l : c.lines) c.gates += l.count * gateEquivalents(l.component, t);
   return c;
