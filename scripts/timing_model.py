@@ -276,7 +276,17 @@ def predict(config):
     planes_streamed = 0
     headers_total = 0
     header_ray_clocks = 0     # the ray array's clocks the plane headers add
+    # The DSP computes pass p + 1's rays while pass p streams (back to back after the
+    # first's, rays x dsp_cycles_per_value system clocks a pass): a pass that ends before
+    # the next pass's rays are ready waits for them (short passes: a skip plan's).
+    def rays_of(p):
+        r0, j0 = (p // tiles) * R, (p % tiles) * C
+        return (min(H, r0 + R) - r0) * (min(W, j0 + C) - j0)
+    ready, end, end_coarse = 0.0, 0.0, 0.0
     for p in range(passes):
+        if p > 0:
+            ready += rays_of(p) * c["dsp_cycles_per_value"] / fs
+        end, end_coarse = max(end, ready), max(end_coarse, ready)
         per = band_planes[p // tiles]
         t_headers = 0.0
         if plan is not None:
@@ -317,14 +327,18 @@ def predict(config):
             limiter_time[who] += m
         limiter_time["ray"] += plane_slot_ray + load_drain
         T_passes += load_drain + t_stream
+        end += load_drain + t_stream
         pa = sum(x[0] for x in per)
         mem_acc += pa
         mem_words += sum(x[1] for x in per)
         mem_bytes += sum(x[2] for x in per)
         mem_ns_total += sum(x[3] for x in per)
-        T_passes_coarse += load_drain + max(sum(x[3] for x in per) / 1000.0,
-                                            len(per) * warp_plane,
-                                            (len(per) + 1) * plane_slot_ray + t_headers)
+        t_coarse = load_drain + max(sum(x[3] for x in per) / 1000.0, len(per) * warp_plane,
+                                    (len(per) + 1) * plane_slot_ray + t_headers)
+        T_passes_coarse += t_coarse
+        end_coarse += t_coarse
+    # the passes' time with the DSP's waits (equal to the sums when the DSP keeps ahead)
+    T_passes, T_passes_coarse = max(T_passes, end), max(T_passes_coarse, end_coarse)
 
     # ---- domain busy cycles
     mem_busy_ns = mem_ns_total

@@ -32,7 +32,8 @@ from timing_model import predict  # noqa: E402
 # (volume, n, view, skip, extra vrsim options). The paper frame first (spheres 256^3 to
 # 384^2 on the 40 x 384 array, 45:45); then small frames of both array shapes, views where
 # the bypass applies (theta 0, so theta_x = 0) and where it does not.
-PAPER = [("spheres", 256, "45:45", "space", [])]
+PAPER = [("spheres", 256, "45:45", "space", []),
+         ("blobs", 256, "45:45", "space", [])]   # gaps inside the passes, paper-size
 SMALL = [
     ("spheres", 48, "45:45", "space", ["--ray-array", "8x72"]),
     ("spheres", 48, "130:75", "space", ["--ray-array", "8x72"]),
