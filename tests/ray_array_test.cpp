@@ -192,8 +192,9 @@ TEST_CASE("ray_array: row walk equals the PEs with plane headers for the gaps", 
               REQUIRE(fs.passPlanes[size_t(fs.passOf(row, j))].sampled(std::get<1>(e)));
           FrameSetup plain = fs;
           plain.passPlanes.clear();
-          walkRow(plain, row, scratch, all, [](int, int, int, int, int, bool) { return true; },
-                  [](int) {});
+          walkRow(
+              plain, row, scratch, all, [](int, int, int, int, int, bool) { return true; },
+              [](int) {});
           headerSteps += long(all.samples - rc.samples);
           ++rowsChecked;
         }

@@ -262,8 +262,8 @@ std::vector<CostExtra> skipExtras(const ResolvedFormats& fmt) {
     // Space leaping's plane header (the today PE): one more bit in the stream register, and
     // at a header the step enable from the V_z compare alone (the V_x compare bypassed) with
     // the slot write gated off.
-    x.push_back({"space: header bit of the stream register", CostSite::rayPe,
-                 Component::flipFlop, 1.0});
+    x.push_back(
+        {"space: header bit of the stream register", CostSite::rayPe, Component::flipFlop, 1.0});
     x.push_back({"space: header step enable, V_x bypass, slot write gate", CostSite::rayPe,
                  Component::logicGate, 3.0});
   }
@@ -359,8 +359,8 @@ OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int
       {"bank enables: class bit and faces, 8 banks", Component::logicGate, 8.0 * 4},
       {"read side: first and last plane registers", Component::flipFlop, 2.0 * coordBits},
       {"read side: last plane comparator", Component::equalBit, double(coordBits)},
-      {"plane mask: header and skip decode (mask bits, span, token select)",
-       Component::logicGate, 4.0},
+      {"plane mask: header and skip decode (mask bits, span, token select)", Component::logicGate,
+       4.0},
   };
   for (const MapCostLine& l : c.lines) c.gates += l.count * gateEquivalents(l.component, t);
   return c;

@@ -80,7 +80,7 @@ struct FrameSetup {
   // The pass's plan, or nullptr when every plane of it is sampled.
   const PassPlanes* gapsOf(int pass) const {
     return passPlanes.empty() || !passPlanes[size_t(pass)].hasGaps() ? nullptr
-                                                                    : &passPlanes[size_t(pass)];
+                                                                     : &passPlanes[size_t(pass)];
   }
 };
 

@@ -68,7 +68,7 @@ class RayArray : public sc_core::sc_module {
   void beginPass();  // the load phase ends: rays in the PEs
   void endPass();    // the pass is over: drained, or skipped by the plan
   void exitStage(int& wrote);
-  void emit();  // the next token, a slot, enters every row
+  void emit();        // the next token, a slot, enters every row
   void streamLine();  // a plane at a time through the delay lines
   void streamRing();  // a plane a lap round the ring
   // The stream's tokens in order: per plane its header (a gap inside the pass), then its

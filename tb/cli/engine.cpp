@@ -101,8 +101,9 @@ void addSkipCost(json& j, const ResolvedFormats& f, const std::array<int, 3>& di
 
 // The DSP's plan of the passes (--skip space or bypass): per pass the planes its rays sample,
 // [first, last] (last < first: skipped) and the runs of planes inside it not sampled (the
-// memory streams the sampled planes and those beside them), computed as every engine's DSP does. The timing model
-// (scripts/timing_model.py --pass-planes) takes it as its one input about the plan.
+// memory streams the sampled planes and those beside them), computed as every engine's DSP does.
+// The timing model (scripts/timing_model.py --pass-planes) takes it as its one input about the
+// plan.
 void addSkipPlan(json& j, const Volume& vol, const ViewDecomposition& view, const RenderParams& p,
                  const Formats& formats) {
   if (!(formats.skip & (kSkipSpace | kSkipBypass))) return;
