@@ -35,7 +35,9 @@ config keys (all optional; the defaults are the paper's machine, reading B):
                          (space leaping) is [first, last, [[a, b], ...]], the runs of planes
                          not sampled: it streams the sampled planes and those beside them,
                          and each gap plane's header takes a ray clock (delay lines) or rides
-                         an empty position of the ring's lap (C + 1 - lx a lap).
+                         an empty position of the ring's lap (C + 1 - lx a lap). A fourth
+                         element [[z, x0, x1], ...]: the plane's band of columns read, the
+                         others zero columns of one system clock and no access.
   warp_bypass            the warp array passes columns straight through (--skip bypass when
                          every plane's row map is the identity): its latency is one clock
 """
@@ -113,18 +115,21 @@ def band_source_rows(ly, lz, h, lo, hi, theta_x_deg):
     return out
 
 
-def column_accesses(lx, ly, z, s0, s1, wb, lines, quantum=None):
-    """Accesses and words of the reads of rows [s0, s1] of every column (x', z) of plane z;
-    with quantum(acc) also the sum over columns of quantum(accesses of the column)."""
+def column_accesses(lx, ly, z, s0, s1, wb, lines, quantum=None, xs=None):
+    """Accesses and words of the reads of rows [s0, s1] of every column (x', z) of plane z
+    (xs: only columns x0..x1, a band); with quantum(acc) also the sum over columns of
+    quantum(accesses of the column)."""
     nbytes = s1 - s0 + 1
     q = quantum or (lambda a: a)
+    x0, x1 = xs if xs is not None else (0, lx - 1)
+    n = max(0, x1 - x0 + 1)
     if ly % wb == 0:  # every column starts on a word boundary: all columns alike
         a = s0 % wb
         words = (a + nbytes - 1) // wb + 1
         acc = -(-words // lines)
-        return lx * acc, lx * words, lx * q(acc)
+        return n * acc, n * words, n * q(acc)
     acc = wds = qs = 0
-    for x in range(lx):
+    for x in range(x0, x1 + 1):
         a = (z * lx + x) * ly + s0
         words = (a + nbytes - 1) // wb - a // wb + 1
         wds += words
@@ -233,6 +238,7 @@ def predict(config):
         quantum = lambda a: a * tns           # accesses back to back
     # ---- memory read side, per band (every tile of a band reads the same rows)
     band_planes = []   # per band: list over planes of (accesses, words, bytes)
+    band_rows = []     # per band: per plane its source rows (s0, s1), or None
     for b in range(bands):
         mg = c["margin"]     # the band's rows plus one margin row a side (3x3x3 window)
         lo, hi = b * R - mg, min(b * R + R, H) - 1 + mg
@@ -240,6 +246,7 @@ def predict(config):
             rows = [(0, ly - 1)] * lz
         else:
             rows = band_source_rows(ly, lz, H, lo, hi, c["theta_x_deg"])
+        band_rows.append(rows)
         per = []
         for z, sr in enumerate(rows):
             if sr is None:
@@ -300,7 +307,22 @@ def predict(config):
                 gap.update(range(a, b + 1))
             sampled = [z for z in range(first, last + 1) if z not in gap]
             streamed = sorted({z + d for z in sampled for d in (-1, 0, 1) if 0 <= z + d < lz})
-            per = [per[z] for z in streamed]
+            # bands of columns: [[z, x0, x1], ...]; the others are zero columns, one system
+            # clock each and no access
+            bands = {b[0]: (b[1], b[2]) for b in (plan[p][3] if len(plan[p]) > 3 else [])}
+            full = per
+            per = []
+            for z in streamed:
+                sr = band_rows[p // tiles][z]
+                if z not in bands or sr is None:
+                    per.append(full[z])
+                    continue
+                x0, x1 = bands[z]
+                acc, wds, t_ns = column_accesses(lx, ly, z, sr[0], sr[1], wb, L, quantum,
+                                                 (x0, x1))
+                ncols = max(0, x1 - x0 + 1)
+                per.append((acc, wds, ncols * (sr[1] - sr[0] + 1),
+                            t_ns + (lx - ncols) * 1000.0 / fs))
             # each gap plane's header: a clock of its own in the delay lines; in the ring a
             # run of them rides the lap's C + 1 - lx empty positions, a lap for each more
             headers_total += len(gap)

@@ -166,7 +166,7 @@ TEST_CASE("machine: every frame equals arch, bit for bit", "[machine]") {
   tb::simulate();
   const auto& done = g->cycle->frames();
   REQUIRE(done.size() == g->frames.size());
-  uint64_t headers = 0;  // space leaping's plane headers, every frame
+  uint64_t headers = 0, zeroColumns = 0;  // space leaping's plane headers, zero columns
   for (size_t k = 0; k < g->frames.size(); ++k) {
     const machine::FrameRequest& f = g->frames[k];
     arch::Stats as;
@@ -193,13 +193,17 @@ TEST_CASE("machine: every frame equals arch, bit for bit", "[machine]") {
     CHECK(s.maxSamplesPerVoxelRay == as.maxSamplesPerVoxelRay);
     CHECK(s.skip.headers == as.skip.headers);
     CHECK(s.skip.planesSkipped == as.skip.planesSkipped);
+    CHECK(s.skip.bandColumnsSkipped == as.skip.bandColumnsSkipped);
     headers += s.skip.headers;
+    zeroColumns += s.skip.bandColumnsSkipped;
   }
   // The blobs leave gaps inside the passes for space leaping (with the today PE): else this
   // would not test them.
   if (g->volume == "blobs" && (g->options.formats.skip & kSkipSpace) &&
       g->options.formats.rayPe != RayPeMode::paper)
     CHECK(headers > 0);
+  // ...and bands of columns the memory sends as zero columns.
+  if (g->volume == "blobs" && (g->options.formats.skip & kSkipSpace)) CHECK(zeroColumns > 0);
 }
 
 TEST_CASE("machine: every frame within the measured bound of golden", "[machine][golden]") {

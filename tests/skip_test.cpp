@@ -10,6 +10,7 @@
 
 #include "model/arch/arch.h"
 #include "model/arch/ray_array.h"
+#include "model/arch/warp_array.h"
 #include "stimuli/errors.h"
 #include "stimuli/phantom_kind.h"
 #include "stimuli/volume_io.h"
@@ -252,4 +253,62 @@ TEST_CASE("skip: early ray termination stays within the golden caster's bound", 
   CHECK(samplesSaved > 0);
   WARN("pixels changed by early termination: " << changed << "; rays stopped " << stopped
                                                << ", samples saved " << samplesSaved);
+}
+
+// Bands of columns (the memory sends the columns outside a plane's band as zeros): every
+// voxel a window that can change a pixel reads is read. Such a window holds an occupied
+// voxel; its voxels lie within two columns and two planes of it, in the rows the pass's
+// stream carries (its rows and one margin row a side). Brute force over the occupied voxels.
+TEST_CASE("skip: the bands of columns hold every voxel a window that matters reads", "[skip]") {
+  uint64_t checked = 0, zeroColumns = 0;
+  std::vector<std::pair<std::string, Volume>> scenes;
+  scenes.push_back({"spheres", makePhantom("spheres", {32, 32, 32}, PhantomOptions{})});
+  scenes.push_back({"blobs", blobsVolume(30, 26, 34, 9)});
+  scenes.push_back({"sparse", sparseVolume(29, 23, 31, 7)});
+  for (const auto& [name, vol] : scenes)
+    for (int brick : {2, 4, 16})
+      for (const auto& [t, ph] :
+           std::vector<std::pair<double, double>>{{0, 0}, {45, 45}, {130, 75}, {300, 60}}) {
+        RenderParams p;
+        p.mode = Mode::Surface;
+        p.threshold = 128;
+        Formats f;
+        f.rayRows = 8;
+        f.skip = kSkipSpace;
+        f.skipBrick = brick;
+        const ViewDecomposition vd = decomposeView(t, ph);
+        const LimitedVolume lv = storeSwapped(vol, vd.swap);
+        const std::array<bool, 256> cls = occupancyClasses(p, f);
+        OccupancyMap map;
+        buildOccupancy(lv, cls, brick, map);
+        const int side = defaultImageSize(vol);
+        FrameSetup fs = initialiseFrame(vd, lv.dims, side, side, f);
+        SkipCounters sc;
+        planPasses(fs, &map, sc);
+        zeroColumns += sc.bandColumnsSkipped;
+        INFO(name << " brick " << brick << " view " << t << ":" << ph);
+        for (int pass = 0; pass < fs.fmt.passes; ++pass) {
+          const FrameSetup::PassPlanes& q = fs.passPlanes[size_t(pass)];
+          const int r0 = (pass / fs.fmt.colTiles) * fs.fmt.rayRows;
+          const int r1 = std::min(fs.height, r0 + fs.fmt.rayRows) - 1;
+          for (int z = 0; z < lv.dims[2]; ++z)
+            for (int y = 0; y < lv.dims[1]; ++y) {
+              const int row = warpTarget(fs, y, z);
+              if (row < r0 - 1 || row > r1 + 1) continue;
+              for (int x = 0; x < lv.dims[0]; ++x) {
+                if (!cls[lv.at(x, y, z)]) continue;
+                for (int dz = -2; dz <= 2; ++dz)
+                  for (int dx = -2; dx <= 2; ++dx) {
+                    const int zz = z + dz, xx = x + dx;
+                    if (zz < 0 || zz >= lv.dims[2] || xx < 0 || xx >= lv.dims[0]) continue;
+                    if (!q.streamed(zz)) continue;  // no window of the pass reads it
+                    REQUIRE(q.reads(zz, xx));
+                    ++checked;
+                  }
+              }
+            }
+        }
+      }
+  CHECK(checked > 10000);
+  CHECK(zeroColumns > 0);  // the bands did leave columns out
 }

@@ -349,7 +349,9 @@ OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int
   // Both maps, the classification table, and the pass's plane mask (sampled, streamed: two
   // bits a plane, which the DSP writes with the pass's rays; the memory skips the planes not
   // streamed, the ray array's control sends a header for each not sampled).
-  c.ramBits = 2 * c.mapBits + 256 + 2 * uint64_t(dims[2]);
+  // And per plane its band of columns (x0, x1: two coordinates), which the memory's read side
+  // compares each column with (outside: a zero column, no access).
+  c.ramBits = 2 * c.mapBits + 256 + 2 * uint64_t(dims[2]) + 2 * uint64_t(dims[2]) * coordBits;
   const int indexPerAxis = (indexBits + 2) / 3;
   c.lines = {
       {"face detectors (low address bits == 0, == B-1), 3 axes", Component::equalBit,
@@ -361,6 +363,9 @@ OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int
       {"read side: last plane comparator", Component::equalBit, double(coordBits)},
       {"plane mask: header and skip decode (mask bits, span, token select)", Component::logicGate,
        4.0},
+      {"read side: band comparators (x >= x0, x <= x1)", Component::magnitudeBit,
+       2.0 * coordBits},
+      {"read side: zero column (read enable, register clear)", Component::logicGate, 2.0},
   };
   for (const MapCostLine& l : c.lines) c.gates += l.count * gateEquivalents(l.component, t);
   return c;

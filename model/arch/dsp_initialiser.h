@@ -69,6 +69,12 @@ struct FrameSetup {
     bool header(int z) const { return !gap.empty() && z >= first && z <= last && gap[size_t(z)]; }
     bool streamed(int z) const { return sampled(z) || sampled(z - 1) || sampled(z + 1); }
     bool hasGaps() const { return !gap.empty(); }
+    // Bands of columns (space leaping): per plane the columns [x0, x1] the memory reads;
+    // the others it sends as zero columns without an access (empty: every column is read).
+    std::vector<int16_t> x0, x1;
+    bool reads(int z, int x) const {
+      return x0.empty() || (x >= x0[size_t(z)] && x <= x1[size_t(z)]);
+    }
   };
   std::vector<PassPlanes> passPlanes;
   bool warpBypass = false;

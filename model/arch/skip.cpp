@@ -113,6 +113,48 @@ int64_t gapPositions(const RayRegs& ray, int32_t dz, int64_t count,
   return n;
 }
 
+// Bands of columns: the voxels a sample that can change a pixel reads are those of occupied
+// bricks (they hold every occupied voxel and its neighbours) and one voxel around them, so
+// plane z's band is the occupied brick columns, for the pass's rows, of planes z - 1 .. z + 1,
+// one column wider each side; the memory sends the columns outside it as zeros.
+void planColumns(const FrameSetup& fs, const std::vector<int>& colFirst,
+                 const std::vector<int>& colLast, int brick, int bricksY, int r0, int r1,
+                 FrameSetup::PassPlanes& plan, SkipCounters& sc) {
+  const int lx = fs.dims[0], ly = fs.dims[1], lz = fs.dims[2];
+  std::vector<int> lo(size_t(lz), lx), hi(size_t(lz), -1);  // occupied columns of each plane
+  for (int z = 0; z < lz; ++z)
+    for (int y = 0; y < ly; ++y) {
+      // (the stream's margin rows and one more: every row a window of the pass can read)
+      const int t = warpTarget(fs, y, z);
+      if (t > r1 + 2) break;
+      if (t < r0 - 2) continue;
+      const size_t i = size_t(z / brick) * bricksY + y / brick;
+      if (colFirst[i] > colLast[i]) continue;
+      lo[size_t(z)] = std::min(lo[size_t(z)], colFirst[i] * brick);
+      hi[size_t(z)] = std::max(hi[size_t(z)], std::min(lx - 1, (colLast[i] + 1) * brick - 1));
+    }
+  plan.x0.assign(size_t(lz), 0);
+  plan.x1.assign(size_t(lz), int16_t(lx - 1));
+  bool trimmed = false;
+  for (int z = 0; z < lz; ++z) {
+    if (!plan.streamed(z)) continue;
+    int a = lx, b = -1;
+    for (int d = -1; d <= 1; ++d)
+      if (z + d >= 0 && z + d < lz) {
+        a = std::min(a, lo[size_t(z + d)]);
+        b = std::max(b, hi[size_t(z + d)]);
+      }
+    a = std::max(0, a - 1);
+    b = std::min(lx - 1, b + 1);
+    if (a > b) a = 0, b = -1;  // nothing occupied near: every column a zero column
+    plan.x0[size_t(z)] = int16_t(a);
+    plan.x1[size_t(z)] = int16_t(b);
+    sc.bandColumnsSkipped += uint64_t(lx - (b - a + 1));
+    trimmed = trimmed || a > 0 || b < lx - 1;
+  }
+  if (!trimmed) plan.x0.clear(), plan.x1.clear();
+}
+
 }  // namespace
 
 void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
@@ -135,6 +177,7 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
   // The map folded along x' (bricks of each brick row of each brick plane): whole planes are
   // what the memory leaves out.
   std::vector<uint8_t> rowsOccupied;
+  std::vector<int> colFirst, colLast;
   int bricksY = 0, brick = 1;
   if (space) {
     brick = map->brick;
@@ -146,6 +189,18 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
           rowsOccupied[size_t(bz) * bricksY + by] |= map->occupied(bx, by, bz);
     sc.mapBits = map->bits.size();
     sc.mapOccupied = map->occupiedCount();
+    // Per brick row of each brick plane, its first and last occupied brick column (bands of
+    // columns: first > last when none).
+    colFirst.assign(rowsOccupied.size(), map->bricks[0]);
+    colLast.assign(rowsOccupied.size(), -1);
+    for (int bz = 0; bz < map->bricks[2]; ++bz)
+      for (int by = 0; by < bricksY; ++by)
+        for (int bx = 0; bx < map->bricks[0]; ++bx)
+          if (map->occupied(bx, by, bz)) {
+            const size_t i = size_t(bz) * bricksY + by;
+            colFirst[i] = std::min(colFirst[i], bx);
+            colLast[i] = std::max(colLast[i], bx);
+          }
   }
   fs.passPlanes.resize(size_t(fs.fmt.passes));
   std::vector<uint8_t> occupied(size_t(lz), 0), sampled;
@@ -217,6 +272,8 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
         sc.positionsSkipped += uint64_t(before - after);
         sc.raysLeapt += before != after;
       }
+    if (space && plan.first <= plan.last)
+      planColumns(fs, colFirst, colLast, brick, bricksY, r0, r1, plan, sc);
     if (plan.first > plan.last) {
       ++sc.passesSkipped;
       sc.planesSkipped += uint64_t(lz);
@@ -230,7 +287,7 @@ void planPasses(FrameSetup& fs, const OccupancyMap* map, SkipCounters& sc) {
       sc.planesSkipped += uint64_t(lz) - streamed;
     }
   }
-  sc.columnsSkipped = sc.planesSkipped * uint64_t(lx);
+  sc.columnsSkipped = sc.planesSkipped * uint64_t(lx) + sc.bandColumnsSkipped;
 }
 
 }  // namespace vr

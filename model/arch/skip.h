@@ -56,6 +56,7 @@ struct SkipCounters {
   uint64_t positionsSkipped = 0;          // ray steps no PE takes (each would be a sample today)
   uint64_t headers = 0;                   // plane headers sent (a plane inside a pass not sampled)
   uint64_t gapPlanesSkipped = 0;          // of planesSkipped, those inside a pass's span (gaps)
+  uint64_t bandColumnsSkipped = 0;        // columns of streamed planes sent as zeros, not read
   bool warpBypass = false;                // the warp array is bypassed this frame
   uint64_t mapBits = 0, mapOccupied = 0;  // the occupancy map's size and set bits
 };

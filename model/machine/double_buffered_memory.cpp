@@ -185,11 +185,17 @@ void DoubleBufferedMemory::finishRead() {
 }
 
 void DoubleBufferedMemory::startColumn(double ns) {
+  inProgress_ = true;
+  if (!ctx_.readsColumn(pass_, z_, ctx_.xOfOrder(order_))) {
+    // Outside the plane's band of columns (space leaping): a zero column, no access, one
+    // system clock to enter the FIFO.
+    doneNs_ = ns + 1e3 / ctx_.config.sysMHz;
+    return;
+  }
   const FrameContext::Band& band = ctx_.band(pass_, z_);
   const int64_t accesses = layout_.columnAccesses(read_, ctx_.xOfOrder(order_), z_, band.first,
                                                   band.last, buf_[read_].vol.dims);
   doneNs_ = ns + double(accesses) * ctx_.config.memNs;
-  inProgress_ = true;
   ctx_.stats.memAccessesRead += uint64_t(accesses);
   ctx_.stats.memBytesRead += uint64_t(std::max(0, band.last - band.first + 1));
   ctx_.stats.memBusyNs += double(accesses) * ctx_.config.memNs;
@@ -217,9 +223,11 @@ void DoubleBufferedMemory::readClock() {
     std::fill(dst, dst + poolStride_, 0);
     const size_t lx = size_t(v.dims[0]);
     const uint8_t* src = &v.voxels[size_t(z_) * v.dims[1] * lx + x];
-    for (int y = std::max(0, band.first); y <= band.last; ++y) dst[y] = src[size_t(y) * lx];
+    const bool read = ctx_.readsColumn(pass_, z_, x);
+    if (read)
+      for (int y = std::max(0, band.first); y <= band.last; ++y) dst[y] = src[size_t(y) * lx];
     columns->nb_write(ColumnRef{ctx_.frame, pass_, x, z_, slot});
-    ++ctx_.stats.columnsRead;
+    ctx_.stats.columnsRead += read;
     const double done = doneNs_;
     nextColumn();
     inProgress_ = false;

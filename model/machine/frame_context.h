@@ -141,6 +141,11 @@ struct FrameContext {
     while (z >= first && !streams(p, z));
     return std::max(z, first - 1);
   }
+  // Bands of columns: whether the memory reads column x of plane z in pass p (else it sends
+  // a zero column without an access).
+  bool readsColumn(int p, int z, int x) const {
+    return fs.passPlanes.empty() || fs.passPlanes[size_t(p)].reads(z, x);
+  }
   bool headerPlane(int p, int z) const {
     return !fs.passPlanes.empty() && fs.passPlanes[size_t(p)].header(z);
   }

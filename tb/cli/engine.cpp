@@ -86,6 +86,7 @@ void addSkip(json& j, const SkipCounters& s) {
   j["skip_positions_skipped"] = s.positionsSkipped;
   j["skip_headers"] = s.headers;
   j["skip_gap_planes_skipped"] = s.gapPlanesSkipped;
+  j["skip_band_columns_skipped"] = s.bandColumnsSkipped;
   j["skip_warp_bypass"] = s.warpBypass ? 1 : 0;
   j["skip_map_bits"] = s.mapBits;
   j["skip_map_occupied"] = s.mapOccupied;
@@ -132,6 +133,15 @@ void addSkipPlan(json& j, const Volume& vol, const ViewDecomposition& view, cons
         z = b;
       }
       pass.push_back(runs);
+    }
+    // Bands of columns: [[z, x0, x1], ...] for each streamed plane not read whole.
+    if (!q.x0.empty()) {
+      if (!q.hasGaps()) pass.push_back(json::array());
+      json bands = json::array();
+      for (int z = 0; z < fs.dims[2]; ++z)
+        if (q.streamed(z) && (q.x0[size_t(z)] > 0 || q.x1[size_t(z)] < fs.dims[0] - 1))
+          bands.push_back({z, q.x0[size_t(z)], q.x1[size_t(z)]});
+      pass.push_back(bands);
     }
     plan.push_back(pass);
   }
