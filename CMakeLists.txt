@@ -294,6 +294,11 @@ vrsim_machine_test(machine_tb_rtl_skip_gaps_bands "rtl" --check rtl --volume blo
 vrsim_machine_test(machine_tb_rtl_skip_gaps_strips "rtl" --check rtl --volume blobs --n 20
   --views 45:45,0:0,200:140,90:90 --mode surface --ray-width 7 --skip space,ert --ert-latency 2
   --skip-brick 2)
+# The ring's V_f (vyfrac) where the pass's stream does not reach (its fill lap, the gaps): 0
+# in both data paths (rtl against cycle failed here before, with the plan's trims alone).
+vrsim_machine_test(machine_tb_rtl_skip_accuracy_ring "rtl" --check rtl --volume spheres --n 16
+  --views 45:45,300:60,130:75 --mode composite --ray-array 6x0 --skip space --skip-brick 2
+  --accuracy best)
 # Early termination's interlock under pressure (one pipeline, shallow FIFOs, the shortest
 # feedback): against arch, and rtl against cycle.
 vrsim_machine_test(machine_tb_ert_stress "" --volume spheres --n 32 --views quick

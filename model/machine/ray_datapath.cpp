@@ -19,7 +19,7 @@ void RayStream::copyPlane(int z, int x, std::vector<uint8_t>& dst,
                           std::vector<uint8_t>& fdst) const {
   copyPlane(z, x, dst);
   if (planeFrac.empty()) return;
-  if (z < 0 || z >= ctx.lz)
+  if (z < zFirst || z > zLast || !ctx.streams(pass, z))
     std::fill(fdst.begin(), fdst.end(), 0);
   else
     std::memcpy(fdst.data(), &planeFrac[(size_t(z % ringPlanes) * ctx.lx + x) * rows], rows);

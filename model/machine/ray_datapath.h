@@ -82,10 +82,10 @@ struct RayStream {
     if (z < zFirst || z > zLast || !ctx.streams(pass, z)) return 0;
     return planes[(size_t(z % ringPlanes) * ctx.lx + x) * rows + row];
   }
-  // V_f of voxel (x, row) of plane z (vyfrac; 0 outside the volume, as a bubble carries:
-  // the plane's voxels are all 0 there, so no weight can matter).
+  // V_f of voxel (x, row) of plane z (vyfrac; 0 outside the volume or the stream, as a
+  // bubble carries: the plane's voxels are all 0 there, so no weight can matter).
   uint8_t delayedFrac(int z, int x, int row) const {
-    if (z < 0 || z >= ctx.lz) return 0;
+    if (z < zFirst || z > zLast || !ctx.streams(pass, z)) return 0;
     return planeFrac[(size_t(z % ringPlanes) * ctx.lx + x) * rows + row];
   }
   // Every row of plane z at column x into dst (zeros outside the volume); with vyfrac their
