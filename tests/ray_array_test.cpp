@@ -21,6 +21,23 @@ FrameSetup rayFrame(double theta, double phi, std::array<int, 3> worldDims, int 
   return initialiseFrame(vd, vd.swap.limitedDims(worldDims), side, side, f);
 }
 
+// One row's kept samples by pixel, from walkRow and from the PEs stepped voxel by voxel.
+void walkAndStream(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc,
+                   RayPeCounters& pc, std::map<int, std::vector<Event>>& walked,
+                   std::map<int, std::vector<Event>>& streamed) {
+  walkRow(
+      fs, row, scratch, rc,
+      [&](int j, int x, int z, int fx, int fz, bool kept) {
+        if (kept) walked[j].emplace_back(x, z, fx, fz);
+        return true;
+      },
+      [](int) {});
+  streamRowThroughPes(fs, row, pc, [&](const RayStreamSlot& s) {
+    for (int k = 0; k < kMaxPvSlots; ++k)
+      if (s.pv[k].valid) streamed[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
+  });
+}
+
 }  // namespace
 
 TEST_CASE("ray_array: PE branches", "[ray]") {
@@ -112,19 +129,8 @@ TEST_CASE("ray_array: row walk equals the PEs stepped voxel by voxel", "[ray]") 
         for (int row = 0; row < fs.height; ++row) {
           std::map<int, std::vector<Event>> walked, streamed;
           RowCounters rc;
-          walkRow(
-              fs, row, scratch, rc,
-              [&](int j, int x, int z, int fx, int fz, bool kept) {
-                if (kept) walked[j].emplace_back(x, z, fx, fz);
-                return true;
-              },
-              [](int) {});
           RayPeCounters pc;
-          streamRowThroughPes(fs, row, pc, [&](const RayStreamSlot& s) {
-            for (int k = 0; k < kMaxPvSlots; ++k)
-              if (s.pv[k].valid)
-                streamed[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
-          });
+          walkAndStream(fs, row, scratch, rc, pc, walked, streamed);
           INFO("theta " << theta << " phi " << phi << " row " << row << " slots " << f.pvSlots
                         << " ray_pe " << int(f.rayPe));
           REQUIRE(walked == streamed);
@@ -168,19 +174,8 @@ TEST_CASE("ray_array: row walk equals the PEs with plane headers for the gaps", 
         for (int row = 0; row < fs.height; ++row) {
           std::map<int, std::vector<Event>> walked, streamed;
           RowCounters rc, all;
-          walkRow(
-              fs, row, scratch, rc,
-              [&](int j, int x, int z, int fx, int fz, bool kept) {
-                if (kept) walked[j].emplace_back(x, z, fx, fz);
-                return true;
-              },
-              [](int) {});
           RayPeCounters pc;
-          streamRowThroughPes(fs, row, pc, [&](const RayStreamSlot& s) {
-            for (int k = 0; k < kMaxPvSlots; ++k)
-              if (s.pv[k].valid)
-                streamed[s.pv[k].pixel].emplace_back(s.vx, s.vz, s.pv[k].fx, s.pv[k].fz);
-          });
+          walkAndStream(fs, row, scratch, rc, pc, walked, streamed);
           INFO("theta " << theta << " phi " << phi << " row " << row);
           REQUIRE(walked == streamed);
           REQUIRE(rc.samples == pc.samples);
