@@ -31,7 +31,13 @@ config keys (all optional; the defaults are the paper's machine, reading B):
                          model takes about the plan (vrsim's stats `skip_plan`); the clocks
                          it costs are derived here: a pass streams first - 1 .. last + 1
                          (the shading window), a skipped pass is neither loaded nor streamed,
-                         and the DSP decides one value a pass and plane.
+                         and the DSP decides one value a pass and plane. A pass with gaps
+                         (space leaping) is [first, last, [[a, b], ...]], the runs of planes
+                         not sampled: it streams the sampled planes and those beside them,
+                         and each gap plane's header takes a ray clock (delay lines) or rides
+                         an empty position of the ring's lap (C + 1 - lx a lap). A fourth
+                         element [[z, x0, x1], ...]: the plane's band of columns read, the
+                         others zero columns of one system clock and no access.
   warp_bypass            the warp array passes columns straight through (--skip bypass when
                          every plane's row map is the identity): its latency is one clock
 """
@@ -109,18 +115,21 @@ def band_source_rows(ly, lz, h, lo, hi, theta_x_deg):
     return out
 
 
-def column_accesses(lx, ly, z, s0, s1, wb, lines, quantum=None):
-    """Accesses and words of the reads of rows [s0, s1] of every column (x', z) of plane z;
-    with quantum(acc) also the sum over columns of quantum(accesses of the column)."""
+def column_accesses(lx, ly, z, s0, s1, wb, lines, quantum=None, xs=None):
+    """Accesses and words of the reads of rows [s0, s1] of every column (x', z) of plane z
+    (xs: only columns x0..x1, a band); with quantum(acc) also the sum over columns of
+    quantum(accesses of the column)."""
     nbytes = s1 - s0 + 1
     q = quantum or (lambda a: a)
+    x0, x1 = xs if xs is not None else (0, lx - 1)
+    n = max(0, x1 - x0 + 1)
     if ly % wb == 0:  # every column starts on a word boundary: all columns alike
         a = s0 % wb
         words = (a + nbytes - 1) // wb + 1
         acc = -(-words // lines)
-        return lx * acc, lx * words, lx * q(acc)
+        return n * acc, n * words, n * q(acc)
     acc = wds = qs = 0
-    for x in range(lx):
+    for x in range(x0, x1 + 1):
         a = (z * lx + x) * ly + s0
         words = (a + nbytes - 1) // wb - a // wb + 1
         wds += words
@@ -229,6 +238,7 @@ def predict(config):
         quantum = lambda a: a * tns           # accesses back to back
     # ---- memory read side, per band (every tile of a band reads the same rows)
     band_planes = []   # per band: list over planes of (accesses, words, bytes)
+    band_rows = []     # per band: per plane its source rows (s0, s1), or None
     for b in range(bands):
         mg = c["margin"]     # the band's rows plus one margin row a side (3x3x3 window)
         lo, hi = b * R - mg, min(b * R + R, H) - 1 + mg
@@ -236,6 +246,7 @@ def predict(config):
             rows = [(0, ly - 1)] * lz
         else:
             rows = band_source_rows(ly, lz, H, lo, hi, c["theta_x_deg"])
+        band_rows.append(rows)
         per = []
         for z, sr in enumerate(rows):
             if sr is None:
@@ -271,16 +282,66 @@ def predict(config):
     passes_run = 0
     planes_streamed = 0
     plane_time_min = math.inf   # the shortest plane a streamed pass takes (us)
+    headers_total = 0
+    header_ray_clocks = 0     # the ray array's clocks the plane headers add
+    # The DSP computes pass p + 1's rays while pass p streams (back to back after the
+    # first's, rays x dsp_cycles_per_value system clocks a pass): a pass that ends before
+    # the next pass's rays are ready waits for them (short passes: a skip plan's).
+    def rays_of(p):
+        r0, j0 = (p // tiles) * R, (p % tiles) * C
+        return (min(H, r0 + R) - r0) * (min(W, j0 + C) - j0)
+    ready, end, end_coarse = 0.0, 0.0, 0.0
     for p in range(passes):
+        if p > 0:
+            ready += rays_of(p) * c["dsp_cycles_per_value"] / fs
+        end, end_coarse = max(end, ready), max(end_coarse, ready)
         per = band_planes[p // tiles]
+        t_headers = 0.0
         if plan is not None:
-            first, last = plan[p]
+            first, last = plan[p][0], plan[p][1]
             if last < first:      # nothing to sample: not loaded, not streamed
                 continue
-            per = per[max(0, first - 1):min(lz - 1, last + 1) + 1]
+            # space leaping's gaps: runs [a, b] of planes of [first, last] not sampled; the
+            # memory streams the sampled planes and the planes beside them
+            gap = set()
+            for a, b in (plan[p][2] if len(plan[p]) > 2 else []):
+                gap.update(range(a, b + 1))
+            sampled = [z for z in range(first, last + 1) if z not in gap]
+            streamed = sorted({z + d for z in sampled for d in (-1, 0, 1) if 0 <= z + d < lz})
+            # bands of columns: [[z, x0, x1], ...]; the others are zero columns, one system
+            # clock each and no access
+            bands = {b[0]: (b[1], b[2]) for b in (plan[p][3] if len(plan[p]) > 3 else [])}
+            full = per
+            per = []
+            for z in streamed:
+                sr = band_rows[p // tiles][z]
+                if z not in bands or sr is None:
+                    per.append(full[z])
+                    continue
+                x0, x1 = bands[z]
+                acc, wds, t_ns = column_accesses(lx, ly, z, sr[0], sr[1], wb, L, quantum,
+                                                 (x0, x1))
+                ncols = max(0, x1 - x0 + 1)
+                per.append((acc, wds, ncols * (sr[1] - sr[0] + 1),
+                            t_ns + (lx - ncols) * 1000.0 / fs))
+            # each gap plane's header: a clock of its own in the delay lines; in the ring a
+            # run of them rides the lap's C + 1 - lx empty positions, a lap for each more
+            headers_total += len(gap)
+            if ring:
+                # the headers before each streamed plane ride the previous plane's lap
+                empty = max(1, C + 1 - lx)
+                clocks = 0
+                for prev, z in zip(streamed, streamed[1:]):
+                    h = sum(1 for g in range(prev + 1, z + 1) if g in gap)
+                    clocks += max(0, -(-h // empty) - 1) * (C + 1)
+                header_ray_clocks += clocks
+                t_headers = clocks / fr
+            else:
+                header_ray_clocks += len(gap)
+                t_headers = len(gap) / fr
         passes_run += 1
         planes_streamed += len(per)
-        t_stream = plane_slot_ray   # the extra plane turn (fill lap / plane delay lines)
+        t_stream = plane_slot_ray + t_headers  # the extra plane turn (fill lap / delay lines)
         for acc, wds, byt, t_ns in per:
             tm = t_ns / 1000.0
             m = max(tm, warp_plane, plane_slot_ray)
@@ -290,14 +351,18 @@ def predict(config):
             limiter_time[who] += m
         limiter_time["ray"] += plane_slot_ray + load_drain
         T_passes += load_drain + t_stream
+        end += load_drain + t_stream
         pa = sum(x[0] for x in per)
         mem_acc += pa
         mem_words += sum(x[1] for x in per)
         mem_bytes += sum(x[2] for x in per)
         mem_ns_total += sum(x[3] for x in per)
-        T_passes_coarse += load_drain + max(sum(x[3] for x in per) / 1000.0,
-                                            len(per) * warp_plane,
-                                            (len(per) + 1) * plane_slot_ray)
+        t_coarse = load_drain + max(sum(x[3] for x in per) / 1000.0, len(per) * warp_plane,
+                                    (len(per) + 1) * plane_slot_ray + t_headers)
+        T_passes_coarse += t_coarse
+        end_coarse += t_coarse
+    # the passes' time with the DSP's waits (equal to the sums when the DSP keeps ahead)
+    T_passes, T_passes_coarse = max(T_passes, end), max(T_passes_coarse, end_coarse)
 
     # ---- domain busy cycles
     mem_busy_ns = mem_ns_total
@@ -307,6 +372,7 @@ def predict(config):
         ray_busy = passes_run * (C + (C + 1)) + (planes_streamed + passes_run) * (C + 1)
     else:
         ray_busy = passes_run * (C + lx + (C + 1)) + planes_streamed * lx
+    ray_busy += header_ray_clocks
     samples = int(c["samples"] or 0)
     shade_busy = -(-samples // P) if samples else 0
 
@@ -340,6 +406,7 @@ def predict(config):
         "planes_streamed": planes_streamed,
         "plane_time_min_us": plane_time_min if planes_streamed else None,
         "plane_turn_ray_us": plane_slot_ray,
+        "plane_headers": headers_total,
         "warp_latency_cycles": warp_latency,
         "bands": bands,
         "tiles": tiles,

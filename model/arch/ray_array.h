@@ -55,8 +55,24 @@ inline bool rayInside(const RayRegs& r, int lx, int lz, int fracBits) {
 // 1-bit "stay" flag from the adders' carries; the ray's next voxel is at least a plane on,
 // since dz >= 1/2), folded here into the clock of the hit, which no later compare can tell
 // apart. A third position in the voxel counts in beyondTwo, as today's.
+// A plane header (space leaping: plane vz is not sampled in this pass) steps a ray whose
+// cell is in that plane on without a sample, until it leaves the plane: at most two steps
+// (z_inc >= 1/2 cell), the same two rounds; early ray termination stops it as at a hit.
 inline int rayPeStep(RayRegs& ray, const RayPeConfig& c, RayStreamSlot& slot,
                      RayPeCounters& counters) {
+  if (slot.header) {
+    for (int k = 0; k < 2 && ray.active && cellOf(ray.rz, c.fracBits) == slot.vz; ++k) {
+      if (slot.vz >= c.stopZ) {
+        ray.active = false;
+        ++counters.ertStopped;
+        break;
+      }
+      ray.rx += c.dx;
+      ray.rz += c.dz;
+      ray.active = rayInside(ray, c.lx, c.lz, c.fracBits);
+    }
+    return 0;
+  }
   if (!slot.valid || !ray.active) return 0;
   int taken = 0;
   for (int k = 0; k < 3 && ray.active; ++k) {
@@ -144,6 +160,8 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
     ++scratch.current;
     const int last = std::min(width, first + rayWidth) - 1;
     const int rayLz = fs.rayLimitZ(fs.passOf(row, first));  // lz unless a skip plan trims it
+    // Space leaping's gaps: planes of the pass no ray samples (its plane headers).
+    const FrameSetup::PassPlanes* gaps = fs.gapsOf(fs.passOf(row, first));
     for (int j = last; j >= first; --j) {
       RayRegs ray = fs.rays[size_t(row) * width + j];
       if (ray.active) ++rc.raysActive;
@@ -160,6 +178,10 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
           rc.samples -= uint64_t(k);
           ++rc.ertStopped;
           break;
+        }
+        if (gaps && gaps->gap[size_t(z)]) {  // a plane header steps the ray past
+          --rc.samples;
+          continue;
         }
         const int cell = z * lx + x;
         run = cell == prevCell ? run + 1 : 1;
@@ -192,13 +214,17 @@ void walkRow(const FrameSetup& fs, int row, RowScratch& scratch, RowCounters& rc
 }
 
 // The same row stepped PE by PE: the voxels of every plane stream through the row's PEs
-// (columns in the order the memory reads them) and each PE steps its ray with rayPeStep.
-// Calls emit(slot) for each slot leaving the row (towards the shading stage).
+// (columns in the order the memory reads them) and each PE steps its ray with rayPeStep;
+// with a skip plan a pass streams its planes only (a sampled plane and those beside it),
+// each gap plane's header before them. Calls emit(slot) for each slot leaving the row
+// (towards the shading stage).
 template <class Emit>
 void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters, Emit&& emit) {
-  const int lx = fs.dims[0], lz = fs.dims[2], width = fs.width, rayWidth = fs.fmt.rayWidth;
+  const int lx = fs.dims[0], width = fs.width, rayWidth = fs.fmt.rayWidth;
   for (int first = 0; first < width; first += rayWidth) {
     const int last = std::min(width, first + rayWidth) - 1;
+    const int pass = fs.passOf(row, first), lz = fs.rayLimitZ(pass);
+    const FrameSetup::PassPlanes* plan = fs.passPlanes.empty() ? nullptr : &fs.passPlanes[pass];
     std::vector<RayRegs> rays(fs.rays.begin() + size_t(row) * width + first,
                               fs.rays.begin() + size_t(row) * width + last + 1);
     std::vector<RayPeConfig> cfg(rays.size());
@@ -206,7 +232,15 @@ void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters,
       cfg[j - first] =
           RayPeConfig{fs.rayDx, fs.rayDz, uint16_t(j),     lx, lz, fs.fmt.rayFracBits,
                       fs.fmt.pvSlots, fs.fmt.rayPe == RayPeMode::paper};
-    for (int z = 0; z < lz; ++z)
+    for (int z = 0; z < fs.dims[2]; ++z) {
+      if (plan && plan->header(z)) {
+        RayStreamSlot header;
+        header.header = true;
+        header.vz = uint16_t(z);
+        for (int j = last; j >= first; --j)
+          rayPeStep(rays[j - first], cfg[j - first], header, counters);
+      }
+      if (plan && !plan->streamed(z)) continue;
       for (int k = 0; k < lx; ++k) {
         RayStreamSlot slot;
         slot.valid = true;
@@ -216,6 +250,7 @@ void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters,
           rayPeStep(rays[j - first], cfg[j - first], slot, counters);
         emit(slot);
       }
+    }
   }
 }
 
