@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "model/arch/shortcuts.h"
+#include "model/machine/machine_clock.h"
 
 namespace vr::machine {
 
@@ -69,7 +70,8 @@ template <class T>
 class CdcFifo : public sc_core::sc_prim_channel,
                 public sc_core::sc_fifo_in_if<T>,
                 public sc_core::sc_fifo_out_if<T>,
-                public CdcProbe {
+                public CdcProbe,
+                public MachineTime::Channel {
  public:
   // capacity: entries; writer, reader: the two domains' clock periods; stages: flip-flops
   // of each synchroniser (0: none).
@@ -111,7 +113,7 @@ class CdcFifo : public sc_core::sc_prim_channel,
       reads_.push_back(Read{nowValue(), edgeAfter(nowValue(), writerPeriod_)});
     }
     ++readsNow_;
-    request_update();
+    requestUpdate();
     return true;
   }
   void read(T& value) override {
@@ -123,7 +125,7 @@ class CdcFifo : public sc_core::sc_prim_channel,
     return value;
   }
   const sc_core::sc_event& data_written_event() const override {
-    watched_ = true;
+    markWatched();
     return writtenEvent_;
   }
 
@@ -143,14 +145,14 @@ class CdcFifo : public sc_core::sc_prim_channel,
     buf_.push_back(Entry{value, now, stages_ > 0 ? edgeAfter(now, readerPeriod_) : 0});
     ++writes_;
     ++writesNow_;
-    request_update();
+    requestUpdate();
     return true;
   }
   void write(const T& value) override {
     while (!nb_write(value)) waitForSpace();
   }
   const sc_core::sc_event& data_read_event() const override {
-    watched_ = true;
+    markWatched();
     return readEvent_;
   }
 
@@ -182,7 +184,18 @@ class CdcFifo : public sc_core::sc_prim_channel,
     uint64_t at, freeAt;  // freeAt: the writer's edge from which its space counts
   };
 
-  static uint64_t nowValue() { return sc_core::sc_time_stamp().value(); }
+  // The machine's time (the edge the clock scheduler runs, which may be ahead of the kernel's).
+  static uint64_t nowValue() { return MachineTime::now(); }
+  // The update after this delta's reads and writes: the kernel's, or the clock scheduler's
+  // when it runs edges ahead (MachineTime).
+  void requestUpdate() {
+    if (!MachineTime::defer(this)) request_update();
+  }
+  void commitNow() override { update(); }
+  void markWatched() const {
+    if (!watched_) MachineTime::watched();
+    watched_ = true;
+  }
   // The (stages + 1)-th edge of a clock of this period strictly after t.
   uint64_t edgeAfter(uint64_t t, uint64_t period) const {
     return (t / period + 1 + uint64_t(stages_)) * period;
@@ -207,14 +220,14 @@ class CdcFifo : public sc_core::sc_prim_channel,
 
   // The blocking calls (the machine's modules are SC_METHODs and never block).
   void waitForEntry() {
-    watched_ = true;
+    markWatched();
     if (committed_ > visible_ && stages_ > 0)
       sc_core::wait(sc_core::sc_time::from_value(buf_[size_t(visible_)].visibleAt - nowValue()));
     else
       sc_core::wait(writtenEvent_);
   }
   void waitForSpace() {
-    watched_ = true;
+    markWatched();
     if (stages_ > 0 && !reads_.empty())
       sc_core::wait(sc_core::sc_time::from_value(reads_.front().freeAt - nowValue()));
     else

@@ -180,7 +180,7 @@ void DoubleBufferedMemory::finishRead() {
   // The last column of the last pass is read: the buffer is free for the next volume.
   reading_ = false;
   buf_[read_].state = State::Free;
-  freed_.notify(SC_ZERO_TIME);
+  freed_.notify(MachineTime::deltaAfterEdge());  // SC_ZERO_TIME at the machine's time
 }
 
 void DoubleBufferedMemory::startColumn(double ns) {
@@ -199,7 +199,7 @@ void DoubleBufferedMemory::startColumn(double ns) {
 // from now, when a column had to wait for room).
 void DoubleBufferedMemory::readClock() {
   if (!reading_ || !go.read()) return;
-  const double now = sc_time_stamp().to_seconds() * 1e9;
+  const double now = MachineTime::nowNs();  // sc_time_stamp(), or the clock scheduler's edge
   if (!inProgress_) startColumn(now);
   while (reading_ && doneNs_ <= now + 1e-6) {
     if (columns->num_free() == 0) {

@@ -31,6 +31,7 @@
 
 #include "model/arch/memory.h"
 #include "model/machine/frame_context.h"
+#include "model/machine/machine_clock.h"
 #include "model/machine/memory_layout.h"
 #include "model/machine/payloads.h"
 
@@ -75,6 +76,8 @@ class DoubleBufferedMemory : public sc_core::sc_module {
   // Notified when a buffer's last write is done (its volume ready to read).
   const sc_core::sc_event& bufferFilled() const { return filled_; }
 
+  friend class Top;  // its clock scheduler calls readClock() at each edge (machine_clock.h)
+
  private:
   enum class State { Free, Writing, Full, Reading };
   struct Buffer {
@@ -84,7 +87,9 @@ class DoubleBufferedMemory : public sc_core::sc_module {
     uint64_t written = 0, accessesWritten = 0;
     uint64_t sequence = 0;     // volumes are read in the order they were written
     sc_core::sc_time readyAt;  // Full from when the last write's delay has passed
-    bool ready() const { return state == State::Full && sc_core::sc_time_stamp() >= readyAt; }
+    bool ready() const {
+      return state == State::Full && sc_core::sc_time::from_value(MachineTime::now()) >= readyAt;
+    }
     double writeStartNs = 0, writeEndNs = 0;
   };
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);

@@ -108,7 +108,7 @@ void DspInitialiser::beginFrame() {
     }
   memory_.beginStream();
   ctx_.stats.frame = next_;
-  ctx_.stats.startNs = sc_time_stamp().to_seconds() * 1e9;
+  ctx_.stats.startNs = MachineTime::nowNs();
   ctx_.stats.writeStartNs = memory_.writeStartNs();
   ctx_.stats.writeEndNs = memory_.writeEndNs();
   ctx_.stats.memBytesWritten = memory_.bytesWritten();
@@ -128,7 +128,7 @@ void DspInitialiser::beginFrame() {
 
 void DspInitialiser::endFrame() {
   FrameStats s = ctx_.stats;
-  s.endNs = sc_time_stamp().to_seconds() * 1e9;
+  s.endNs = MachineTime::nowNs();
   // Clock edges of each domain in [start, end): edges lie at whole periods from time 0.
   auto edges = [&](double mhz) {
     const double period = 1e3 / mhz;

@@ -31,6 +31,8 @@ class DspInitialiser : public sc_core::sc_module {
                  DoubleBufferedMemory& memory, ScreenBuffer& screen,
                  const std::vector<FrameRequest>& frames);
 
+  friend class Top;  // its clock scheduler calls clock() at each edge (machine_clock.h)
+
  private:
   void clock();  // SC_METHOD on clk.pos()
   void beginFrame();

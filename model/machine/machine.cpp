@@ -1,6 +1,7 @@
 // One elaboration, every frame, then the results.
 #include "model/machine/machine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <memory>
@@ -35,7 +36,8 @@ RunResult run(const std::vector<FrameRequest>& frames, const RunOptions& o) {
     r.images.push_back(f.image);
     r.frames.push_back(f.stats);
   }
-  r.simulatedNs = sc_time_stamp().to_seconds() * 1e9;
+  // The clock scheduler may have run the last edges ahead of the kernel's time.
+  r.simulatedNs = std::max(sc_time_stamp(), top->simulatedUpTo()).to_seconds() * 1e9;
   r.warpEdges = top->warp.edges() + top->warp_clk.edgesSkipped();
   r.rayEdges = top->rays.edges() + top->ray_clk.edgesSkipped();
   r.sysEdges = uint64_t(r.simulatedNs * o.config.sysMHz * 1e-3);

@@ -61,6 +61,8 @@ class RayArray : public sc_core::sc_module {
   // it holds when the job issues. nullptr: every window is gathered.
   void skipInertWindows(const ScreenBuffer* screen) { screen_ = screen; }
 
+  friend class Top;  // its clock scheduler calls clock() at each edge (machine_clock.h)
+
  private:
   enum class Phase { Idle, Load, Stream, Drain };
   void clock();  // SC_METHOD on clk.pos()

@@ -31,6 +31,8 @@ class ShadingPipeline : public sc_core::sc_module {
   ShadingPipeline(const sc_core::sc_module_name& name, FrameContext& ctx, const RayArray& rays,
                   ScreenBuffer& screen);
 
+  friend class Top;  // its clock scheduler calls clock() at each edge (machine_clock.h)
+
  private:
   void clock();  // SC_METHOD on clk.pos()
   void shade(const ShadeJob& job);

@@ -147,6 +147,14 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
   if (!o.rtl && !o.record)
     for (MachineClock* c : {&sys_clk, &warp_clk, &ray_clk}) c->startParked();
   if (!o.rtl && !o.record && simulatorShortcuts()) rays.skipInertWindows(&screen);
+  // One scheduler calls the clocked processes at their edges (it takes over unless a
+  // clock's level is needed: a waveform): each domain's in the order the kernel runs them.
+  if (!o.rtl && !o.record) {
+    scheduler_.add(sys_clk, {[this] { memory.readClock(); }, [this] { dsp.clock(); },
+                             [this] { shading.clock(); }, [this] { monitor(); }});
+    scheduler_.add(warp_clk, {[this] { warp.clock(); }});
+    scheduler_.add(ray_clk, {[this] { rays.clock(); }});
+  }
   SC_METHOD(resumeClocks);
   sensitive << memory.bufferFilled();
   dont_initialize();

@@ -65,6 +65,8 @@ class Top : public sc_core::sc_module {
   void traceTo(sc_core::sc_trace_file* tf);
   // The frames finished so far: image and measurements.
   const std::vector<FrameResult>& frames() const { return screen.frames(); }
+  // The last clock edge the clock scheduler ran (it may run ahead of the kernel's time).
+  sc_core::sc_time simulatedUpTo() const { return scheduler_.lastEdge(); }
 
   const TopOptions options;
   const ArraySizes sizes;
@@ -107,6 +109,7 @@ class Top : public sc_core::sc_module {
   // frame (ert_rays_stopped so far).
   sc_core::sc_signal<int> ert_rays_stopped;
   bool traced_ = false;
+  ClockScheduler scheduler_;  // the three clocks' edges, with the shortcuts (machine_clock.h)
 };
 
 }  // namespace vr::machine

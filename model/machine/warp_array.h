@@ -46,6 +46,8 @@ class WarpArray : public sc_core::sc_module {
   uint64_t edges() const { return ring_.edge; }
   const WarpRing& ring() const { return ring_; }
 
+  friend class Top;  // its clock scheduler calls clock() at each edge (machine_clock.h)
+
  private:
   void clock();                    // SC_METHOD on clk.pos()
   bool bypassClock(WarpEntry& e);  // this edge bypasses the stages (returns whether it did)
