@@ -4,8 +4,11 @@
 Renders every phantom (spheres, sphere, box, shepp-logan), a random volume and brainsmall in
 every mode, on arch and cycle, once with the shortcuts on and once with VRSIM_NO_SHORTCUTS=1,
 and compares every image byte and every stats value (wall times left out); then on cycle
-with skipping and early ray termination, a memory-starved machine (one memory line) and a
-compute-bound one (one rendering pipeline). Then arch's own
+with skipping and early ray termination, a memory-starved machine (one memory line), a
+compute-bound one (one rendering pipeline), one with back-pressure everywhere (FIFOs of 2, one
+pipeline, early ray termination's interlock at latency 2, 0 and 3 synchroniser stages), the
+final 2D warp's own clock (--up), and the clock scheduler without its edges ahead of the
+kernel (VRSIM_NO_SCHEDULER_AHEAD=1 against the shortcuts off). Then arch's own
 shortcut (the ray array's jumps and closed-form counters, model/arch/row_shortcut.h) on
 brainsmall, which has much empty space, in every mode, head-on and oblique, plain and with the
 machine's --skip space,ert, the paper's PE, 1 and 3 slots and --accuracy best. Exit 1 on any
@@ -65,7 +68,7 @@ def main():
                 # One run a set: every frame's image is compared; cycle keeps every frame's
                 # stats, arch the last frame's (one process per volume would double the
                 # test's time; arch's own shortcut is checked frame by frame below).
-                runs.append((engine, mode, name, vols, views[name], []))
+                runs.append((engine, mode, name, vols, views[name], [], {}))
     # Machine options the window builder's shortcut (inert jobs left out of their batches)
     # meets on cycle: skipping with early ray termination's interlock and stop planes, a
     # memory-starved machine, a compute-bound one (one pipeline).
@@ -73,11 +76,26 @@ def main():
                               ("composite", "brain", ["--skip", "space,ert"]),
                               ("mip", "phantoms", ["--mem-lines", "1"]),
                               ("composite", "random", ["--shade-pipelines", "1"])):
-        runs.append(("cycle", mode, name, sets[name], views[name], extra))
+        runs.append(("cycle", mode, name, sets[name], views[name], extra, {}))
+    # The clock scheduler (model/machine/machine_clock.h) where the domains wait on each
+    # other: stalls and back-pressure at every crossing, the interlock's waits, a series (the
+    # host's writes between the edges), the final 2D warp's sc_clock beside the scheduler's;
+    # and the scheduler with one kernel wake-up an edge (its edges ahead of the kernel off).
+    stall = ["--fifo-depth", "2", "--shade-pipelines", "1", "--skip", "ert", "--ert-latency", "2"]
+    for mode, name, extra, env in (
+            ("surface", "phantoms", stall + ["--sync-stages", "0"], {}),
+            ("composite", "random", stall + ["--sync-stages", "3"], {}),
+            ("surface", "phantoms", ["--up", "z"], {}),
+            # The host's writes slower than the frames (wide words the swap cannot merge,
+            # one line): the DSP waits for each volume, so an edge run past a host
+            # transaction would show.
+            ("mip", "phantoms", ["--mem-word-bits", "64", "--mem-lines", "1"], {}),
+            ("composite", "phantoms", stall, {"VRSIM_NO_SCHEDULER_AHEAD": "1"})):
+        runs.append(("cycle", mode, name, sets[name], views[name], extra, env))
     failures = 0
-    for i, (engine, mode, name, vols, view, extra) in enumerate(runs):
+    for i, (engine, mode, name, vols, view, extra, on_env) in enumerate(runs):
         outs = {}
-        for label, env in (("on", {}), ("off", {"VRSIM_NO_SHORTCUTS": "1"})):
+        for label, env in (("on", on_env), ("off", {"VRSIM_NO_SHORTCUTS": "1"})):
             d = os.path.join(work, "%d_%s" % (i, label))
             os.makedirs(d)
             cmd = [a.vrsim, "render", "--engine", engine, "--mode", mode, "--quiet",
@@ -87,11 +105,19 @@ def main():
                 cmd += ["--image-size", "96"]
             for v in vols:
                 cmd += ["--volume", v]
-            r = subprocess.run(cmd, env=dict(os.environ, **env), capture_output=True, text=True)
+            try:  # a render of these sizes takes well under a second: a hang is a failure
+                r = subprocess.run(cmd, env=dict(os.environ, **env), capture_output=True,
+                                   text=True, timeout=120)
+            except subprocess.TimeoutExpired:
+                print("render hangs:", engine, mode, name, view, " ".join(extra), label)
+                failures += 1
+                continue
             if r.returncode != 0:
                 print("shortcuts_check: failed:", " ".join(cmd), r.stderr.strip(), file=sys.stderr)
                 return 2
             outs[label] = d
+        if len(outs) < 2:
+            continue
         on, off = outs["on"], outs["off"]
         imgs = sorted(f for f in os.listdir(on) if f.endswith(".png"))
         if not imgs or imgs != sorted(f for f in os.listdir(off) if f.endswith(".png")):
