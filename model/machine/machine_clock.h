@@ -3,6 +3,9 @@
 // one timed wake-up a period notifies the rising edge, a delta later as sc_clock's own
 // (so every clocked process runs in the same delta cycle either way). A shortcut of the
 // simulator (model/arch/shortcuts.h): the edges, their times and order are sc_clock's.
+// With a ClockScheduler (Top's three clocks), one process calls every clocked process at
+// its edges instead, ahead of the kernel while nothing is due (docs/architecture.md, "The
+// simulator's shortcuts").
 #pragma once
 
 #include <cstdint>
@@ -160,12 +163,15 @@ class ClockScheduler {
     clock.scheduledBy(this);
     domains_.push_back(Domain{&clock, uint64_t(clock.period().value()), 0, std::move(edge)});
   }
+  // A condition of its own on taking over (checked when it decides).
+  void onlyIf(std::function<bool()> condition) { condition_ = std::move(condition); }
   // Whether it calls the processes (decided once, when the first clock's elaboration ends).
   bool takesOver() {
     if (!decided_) {
       decided_ = true;
       active_ = simulatorShortcuts() && !domains_.empty();
       for (const Domain& d : domains_) active_ = active_ && !d.clock->level_;
+      if (active_ && condition_) active_ = condition_();
     }
     return active_;
   }
@@ -280,6 +286,7 @@ class ClockScheduler {
   }
 
   std::vector<Domain> domains_;
+  std::function<bool()> condition_;
   bool decided_ = false, active_ = false, started_ = false, timed_ = false;
   uint64_t pending_ = kNone;  // the time of the wake-up pending (or deferred to)
   uint64_t last_ = 0;         // the last edge run

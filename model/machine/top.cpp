@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "stimuli/errors.h"
 
@@ -154,6 +157,7 @@ Top::Top(const sc_module_name& name, const std::vector<FrameRequest>& frames, co
                              [this] { shading.clock(); }, [this] { monitor(); }});
     scheduler_.add(warp_clk, {[this] { warp.clock(); }});
     scheduler_.add(ray_clk, {[this] { rays.clock(); }});
+    scheduler_.onlyIf([this] { return processesKnown(); });
   }
   SC_METHOD(resumeClocks);
   sensitive << memory.bufferFilled();
@@ -189,6 +193,34 @@ std::unique_ptr<sc_module> Top::makeRayDatapath(const RayStream& stream) {
   auto d = std::make_unique<RayDatapathCycle>("cycle", ctx, stream, options.record);
   d->clk(ray_clk);
   return d;
+}
+
+// Every process of the machine is one the clock scheduler calls or one that is not clocked
+// (a process added on a clock's edge would never run under the scheduler: then it does not
+// take over, and every clock runs as before).
+bool Top::processesKnown() const {
+  static const char* const known[] = {
+      "memory.readClock", "dsp.clock",    "shading.clock", "warp.clock", "rays.clock",
+      "monitor",          "resumeClocks", "progress",      "host.step",  "final_warp.clock"};
+  const std::string prefix = std::string(name()) + ".";
+  std::vector<const sc_object*> todo{this};
+  while (!todo.empty()) {
+    const sc_object* o = todo.back();
+    todo.pop_back();
+    for (const sc_object* c : o->get_child_objects()) todo.push_back(c);
+    const std::string kind = o->kind();
+    if (kind != "sc_method_process" && kind != "sc_thread_process" && kind != "sc_cthread_process")
+      continue;
+    const std::string n = o->name();
+    bool ok = false;
+    for (const char* k : known) ok = ok || n == prefix + k;
+    if (!ok) {
+      if (std::getenv("VRSIM_SCHEDULER_DEBUG"))
+        std::fprintf(stderr, "unknown process %s\n", n.c_str());
+      return false;
+    }
+  }
+  return true;
 }
 
 void Top::resumeClocks() {

@@ -96,9 +96,10 @@ class Top : public sc_core::sc_module {
  private:
   std::unique_ptr<sc_core::sc_module> makeWarpDatapath(const WarpRing& ring);
   std::unique_ptr<sc_core::sc_module> makeRayDatapath(const RayStream& stream);
-  void resumeClocks();  // the first volume is in: the parked clocks start
-  void monitor();       // FIFO levels for the waveform (system clock)
-  void progress();      // a progress line on a terminal
+  void resumeClocks();          // the first volume is in: the parked clocks start
+  bool processesKnown() const;  // the clock scheduler knows every clocked process
+  void monitor();               // FIFO levels for the waveform (system clock)
+  void progress();              // a progress line on a terminal
   sc_core::sc_signal<int> mem_to_warp_level, warp_to_ray_level, ray_to_shade_level;
   sc_core::sc_signal<int> ray_phase, ray_pass;
   // Skipping (--skip): the planes the ray array's pass streams (first, last) and the warp
