@@ -65,6 +65,8 @@ class Top : public sc_core::sc_module {
   void traceTo(sc_core::sc_trace_file* tf);
   // The frames finished so far: image and measurements.
   const std::vector<FrameResult>& frames() const { return screen.frames(); }
+  // The last clock edge the clock scheduler ran (it may run ahead of the kernel's time).
+  sc_core::sc_time simulatedUpTo() const { return scheduler_.lastEdge(); }
 
   const TopOptions options;
   const ArraySizes sizes;
@@ -94,9 +96,10 @@ class Top : public sc_core::sc_module {
  private:
   std::unique_ptr<sc_core::sc_module> makeWarpDatapath(const WarpRing& ring);
   std::unique_ptr<sc_core::sc_module> makeRayDatapath(const RayStream& stream);
-  void resumeClocks();  // the first volume is in: the parked clocks start
-  void monitor();       // FIFO levels for the waveform (system clock)
-  void progress();      // a progress line on a terminal
+  void resumeClocks();          // the first volume is in: the parked clocks start
+  bool processesKnown() const;  // the clock scheduler knows every clocked process
+  void monitor();               // FIFO levels for the waveform (system clock)
+  void progress();              // a progress line on a terminal
   sc_core::sc_signal<int> mem_to_warp_level, warp_to_ray_level, ray_to_shade_level;
   sc_core::sc_signal<int> ray_phase, ray_pass;
   // Skipping (--skip): the planes the ray array's pass streams (first, last) and the warp
@@ -108,6 +111,7 @@ class Top : public sc_core::sc_module {
   // frame (ert_rays_stopped so far).
   sc_core::sc_signal<int> ert_rays_stopped;
   bool traced_ = false;
+  ClockScheduler scheduler_;  // the three clocks' edges, with the shortcuts (machine_clock.h)
 };
 
 }  // namespace vr::machine
