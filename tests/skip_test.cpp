@@ -71,6 +71,32 @@ TEST_CASE("skip: the occupancy map marks each brick and its one-voxel border", "
   CHECK(mip[1]);
 }
 
+TEST_CASE("skip: the map built per brick equals the write side's, voxel by voxel", "[skip]") {
+  // buildOccupancy folds each brick's box to its maximum when the classes are prefix-closed
+  // (occupancyClasses' are) and marks voxel by voxel otherwise; markOccupancy is what the
+  // machine's write side runs a voxel at a time.
+  const Volume w = sparseVolume(37, 19, 23, 7);
+  const LimitedVolume v = storeSwapped(w, rangeSwap(2));
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 6; ++trial) {
+    std::array<bool, 256> cls{};
+    const int from = trial == 0 ? 0 : trial == 1 ? 255 : 2 + int(rng() % 250);
+    for (int c = from; c < 256; ++c) cls[size_t(c)] = true;
+    if (trial >= 4) cls[size_t(from / 2)] = true;  // not prefix-closed: a value below `from`
+    for (int brick : {1, 3, 4, 16, 64}) {
+      OccupancyMap built, marked;
+      buildOccupancy(v, cls, brick, built);
+      resetOccupancy(v.dims, brick, marked);
+      for (int z = 0; z < v.dims[2]; ++z)
+        for (int y = 0; y < v.dims[1]; ++y)
+          for (int x = 0; x < v.dims[0]; ++x)
+            if (cls[v.at(x, y, z)]) markOccupancy(marked, x, y, z);
+      INFO("trial " << trial << " brick " << brick);
+      REQUIRE(built.bits == marked.bits);
+    }
+  }
+}
+
 TEST_CASE("skip: the parameter takes none, a list with ',' or '+', and refuses the rest",
           "[skip]") {
   const ParamSpec& s = setting("skip").spec;

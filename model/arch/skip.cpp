@@ -52,9 +52,12 @@ void markOccupancy(OccupancyMap& m, int x, int y, int z) {
         m.bits[(size_t(bz) * m.bricks[1] + by) * m.bricks[0] + bx] = 1;
 }
 
-void buildOccupancy(const LimitedVolume& v, const std::array<bool, 256>& classes, int brick,
-                    OccupancyMap& m) {
-  resetOccupancy(v.dims, brick, m);
+namespace {
+
+// The voxel-by-voxel form: what the memory's write side marks, voxel by voxel
+// (markOccupancy), for any classes.
+void buildOccupancyByVoxel(const LimitedVolume& v, const std::array<bool, 256>& classes, int brick,
+                           OccupancyMap& m) {
   const int lx = v.dims[0], ly = v.dims[1], lz = v.dims[2];
   // A voxel inside its brick on every axis (not on a face) marks its own brick only, which
   // is what markOccupancy finds for it: set that bit directly.
@@ -73,6 +76,44 @@ void buildOccupancy(const LimitedVolume& v, const std::array<bool, 256>& classes
           else
             own[x / brick] = 1;
         }
+    }
+}
+
+// col[k] = max(col[k], p[k]) (distinct arrays: the compiler's vector max).
+void maxInto(uint8_t* __restrict col, const uint8_t* __restrict p, int n) {
+  for (int k = 0; k < n; ++k) col[k] = p[k] > col[k] ? p[k] : col[k];
+}
+
+}  // namespace
+
+void buildOccupancy(const LimitedVolume& v, const std::array<bool, 256>& classes, int brick,
+                    OccupancyMap& m) {
+  resetOccupancy(v.dims, brick, m);
+  // The least value that can change a pixel; with prefix-closed classes (occupancyClasses'
+  // are) a voxel is occupied iff it is at least that.
+  const int from = int(std::find(classes.begin(), classes.end(), true) - classes.begin());
+  if (!std::all_of(classes.begin() + from, classes.end(), [](bool c) { return c; })) {
+    buildOccupancyByVoxel(v, classes, brick, m);
+    return;
+  }
+  if (from == 256) return;  // nothing can change a pixel
+  // markOccupancy marks, along each axis, brick b for the voxels c in [b B - 1, b B + B]
+  // (the brick and its one-voxel border, inside the volume): a brick is occupied iff the
+  // largest voxel of that box is at least `from`. Per brick row and plane, the box's rows
+  // folded into one row of column maxima, then each brick's columns.
+  const int lx = v.dims[0], ly = v.dims[1], lz = v.dims[2], B = brick;
+  std::vector<uint8_t> col(size_t(lx), 0);
+  for (int bz = 0; bz < m.bricks[2]; ++bz)
+    for (int by = 0; by < m.bricks[1]; ++by) {
+      std::fill(col.begin(), col.end(), uint8_t(0));
+      for (int z = std::max(0, bz * B - 1); z <= std::min(lz - 1, bz * B + B); ++z)
+        for (int y = std::max(0, by * B - 1); y <= std::min(ly - 1, by * B + B); ++y)
+          maxInto(col.data(), &v.voxels[(size_t(z) * ly + y) * lx], lx);
+      uint8_t* out = &m.bits[(size_t(bz) * m.bricks[1] + by) * m.bricks[0]];
+      for (int bx = 0; bx < m.bricks[0]; ++bx) {
+        const int x0 = std::max(0, bx * B - 1), x1 = std::min(lx - 1, bx * B + B);
+        out[bx] = *std::max_element(col.begin() + x0, col.begin() + x1 + 1) >= from;
+      }
     }
 }
 

@@ -45,6 +45,13 @@ uint64_t hashOf(const Image& img) {
   return h;
 }
 
+// FNV-1a of a list of counters (every counter in one value, to compare two builds' lines).
+uint64_t hashOf(const std::vector<uint64_t>& v) {
+  uint64_t h = 1469598103934665603ull;
+  for (uint64_t c : v) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
 // Every counter of the stats, in one vector (for the comparison).
 std::vector<uint64_t> countersOf(const arch::Stats& s) {
   return {s.voxelsIn,
@@ -148,11 +155,12 @@ int run(int argc, char** argv) {
       }
       std::sort(times.begin(), times.end());
       std::printf(
-          "%s view %g:%g  %.3f ms  hash %016llx  samples %llu shaded %llu lost %llu ert %llu\n",
+          "%s view %g:%g  %.3f ms  hash %016llx  samples %llu shaded %llu lost %llu ert %llu  "
+          "counters %016llx\n",
           modeName(p.mode), theta, phi, 1e3 * times[times.size() / 2],
           (unsigned long long)hashOf(img), (unsigned long long)st.samples,
           (unsigned long long)st.samplesShaded, (unsigned long long)st.samplesLost,
-          (unsigned long long)st.ertStopped);
+          (unsigned long long)st.ertStopped, (unsigned long long)hashOf(countersOf(st)));
       if (check) {
         setSimulatorShortcuts(false);
         arch::Stats off;
