@@ -73,6 +73,7 @@ void renderRowShortcut(const FrameSetup& fs, const WarpedVolume& warped,
   const ptrdiff_t rs = ptrdiff_t(warped.rowStride()), ps = ptrdiff_t(warped.planeStride());
   RowBlocks& b = sc.blocks;
   buildRowBlocks(warped, row, vyfrac, b);
+  rowBox(b, mip ? 1 : activeFrom);  // the blocks a pixel's first sample can need
   // The geometric counters: in closed form where no slot can be lost, else the cached walk's.
   // (rows with the same rays and limits as the thread's last one share its answer)
   const RayRegs* rowRays = &fs.rays[size_t(row) * width];
@@ -93,8 +94,16 @@ void renderRowShortcut(const FrameSetup& fs, const WarpedVolume& warped,
     return int(blockMax) < (mip ? int(px.maxDensity) + 1 : activeFrom);
   };
   // One sample through the pipeline, as renderRow's visit; returns whether the pixel is done.
+  // Composite with the paper's datapath: the one-pass form (shading.h, compositeAt).
+  const CompositeConsts composite(tables);
+  const bool compositeFast = kF != 0 && tables.mode == Mode::Composite && !accurate;
   auto evaluate = [&](PixelAccum& px, int x, int z, int fx, int fz) {
     const uint8_t* p = &warped.voxels[warped.index(x, row, z)];
+    if constexpr (kF != 0)
+      if (compositeFast) {
+        shaded += compositeAt<kF>(p, rs, ps, fx, fz, fs, tables, composite, px);
+        return px.done;
+      }
     const int density = vyfrac ? windowDensityRows(windowAt(warped, x, row, z), fx, fz, fmt)
                                : sampleDensityAt(p, ps, fx, fz, F);
     uint32_t shade = 0;
@@ -165,7 +174,9 @@ void renderRowShortcut(const FrameSetup& fs, const WarpedVolume& warped,
       }
       PixelAccum px;
       int doneZ = -1;
-      for (int64_t k = 0; b.any && k < count;) {
+      // Only the steps inside the row's box of blocks can be evaluated.
+      const RayBoxSteps box = b.any ? rayBoxSteps(b, steps, ray, F, count) : RayBoxSteps{};
+      for (int64_t k = box.first; k < box.end;) {
         const int64_t rxk = ray.rx + k * dx, rzk = ray.rz + k * dz;
         const int bx = int(rxk >> (F + B)), bz = int(rzk >> (F + B));
         // The steps to the block's far side in z and in x (registers are >= 0 inside).

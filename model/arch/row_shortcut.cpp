@@ -47,6 +47,22 @@ void buildRowBlocks(const WarpedVolume& w, int row, bool rowsToo, RowBlocks& b) 
   b.any = any;
 }
 
+void rowBox(RowBlocks& b, int from) {
+  b.bx0 = b.nbx;
+  b.bx1 = -1;
+  b.bz0 = b.nbz;
+  b.bz1 = -1;
+  if (!b.any) return;
+  for (int bz = 0; bz < b.nbz; ++bz)
+    for (int bx = 0; bx < b.nbx; ++bx)
+      if (b.block[size_t(bz) * b.nbx + bx] >= from) {
+        b.bx0 = std::min(b.bx0, bx);
+        b.bx1 = std::max(b.bx1, bx);
+        b.bz0 = std::min(b.bz0, bz);
+        b.bz1 = std::max(b.bz1, bz);
+      }
+}
+
 const RowGeometry& rowGeometry(const FrameSetup& fs, int row, RowScratch& scratch, RowGeometry& g) {
   const int width = fs.width, C = fs.fmt.rayWidth;
   const RayRegs* rays = &fs.rays[size_t(row) * width];

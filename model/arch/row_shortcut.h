@@ -27,10 +27,18 @@ struct RowBlocks {
   std::vector<uint8_t> plane;  // scratch: per plane, the bricks' maxima
   bool any = false;            // some block holds a non-zero voxel
   uint8_t at(int x, int z) const { return block[size_t(z >> kShift) * nbx + (x >> kShift)]; }
+  // rowBox: the blocks whose maximum reaches `from` lie in columns bx0..bx1 and planes
+  // bz0..bz1 of blocks (bx0 > bx1: none).
+  int bx0 = 0, bx1 = -1, bz0 = 0, bz1 = -1;
 };
 
 // The blocks of ray-array row `row` of a warped volume (rowsToo: vyfrac's rows either side).
 void buildRowBlocks(const WarpedVolume& w, int row, bool rowsToo, RowBlocks& b);
+
+// The box of the blocks of b whose maximum is at least `from` (the blocks not inert for a
+// pixel before its first sample: any other is inert for the whole ray, a pixel's bound only
+// rising in mip).
+void rowBox(RowBlocks& b, int from);
 
 // A row's geometric counters (samples, slots, runs: everything walkRow counts but the early
 // ray termination's cuts), which depend only on its rays and its passes' plane limits, not on
@@ -97,6 +105,36 @@ struct RaySteps {
     return k;
   }
 };
+
+// The steps [first, end) of a ray's `count` samples that can lie in the row's box of blocks
+// (a superset, one step wider either side: the walk tests each block inside it anyway).
+struct RayBoxSteps {
+  int64_t first = 0, end = 0;
+};
+inline RayBoxSteps rayBoxSteps(const RowBlocks& b, const RaySteps& s, const RayRegs& ray, int F,
+                               int64_t count) {
+  RayBoxSteps r;
+  if (b.bx0 > b.bx1 || count <= 0) return r;
+  const int shift = F + RowBlocks::kShift;
+  const int64_t rx = ray.rx, rz = ray.rz;
+  const int64_t x0 = int64_t(b.bx0) << shift, x1 = int64_t(b.bx1 + 1) << shift;
+  const int64_t z0 = int64_t(b.bz0) << shift, z1 = int64_t(b.bz1 + 1) << shift;
+  // R_z grows: inside from the first step at z0 to the first at z1.
+  int64_t first = s.byDz.ceilOf(z0 - rz), end = s.byDz.ceilOf(z1 - rz);
+  if (s.dx > 0) {
+    first = std::max(first, s.byDx.ceilOf(x0 - rx));
+    end = std::min(end, s.byDx.ceilOf(x1 - rx));
+  } else if (s.dx < 0) {  // R_x falls: inside from the first step below x1 to the first below x0
+    if (rx >= x1) first = std::max(first, s.byDx.floorOf(rx - x1) + 1);
+    end = std::min(end, rx >= x0 ? s.byDx.floorOf(rx - x0) + 1 : 0);
+  } else if (rx < x0 || rx >= x1) {
+    end = 0;
+  }
+  r.first = std::max<int64_t>(0, first - 1);
+  r.end = std::min(count, end + 1);
+  if (r.end < r.first) r.end = r.first;
+  return r;
+}
 
 // The index of a ray's first sample in the cell of the one before it, among its first
 // `limit` samples (RowGeometry::kNone: none).

@@ -213,6 +213,73 @@ inline bool shadeAndComposite(const ShadingTables& t, PixelAccum& px, int densit
   return shaded;
 }
 
+// A composite sample of a warped volume with the paper's datapath (no accuracy option): the
+// density, needsShade, gradientTerms, shadeFromTerms and compositeSample in one, with the
+// same integers and floats (bit-identical), the window read at fixed offsets from the
+// sample's voxel p (rs, ps: row and plane strides) and the opacity looked up once. A sample
+// of zero opacity changes nothing and is not shaded. Returns whether it was shaded
+// (samples_shaded).
+struct CompositeConsts {
+  float invGradRef = 0.0f;  // 1 / gradRef where that is a power of two (the quotient exact)
+  bool gradRefPow2 = false;
+  float shadeScale = 0.0f, opacityScale = 0.0f;
+  explicit CompositeConsts(const ShadingTables& t) {
+    int e = 0;
+    gradRefPow2 = t.gradRef > 0.0f && std::frexp(t.gradRef, &e) == 0.5f;
+    invGradRef = gradRefPow2 ? 1.0f / t.gradRef : 0.0f;
+    shadeScale = float(1u << t.shadeBits);
+    opacityScale = float(1u << t.opacityBits);
+  }
+};
+template <int F>
+inline bool compositeAt(const uint8_t* p, ptrdiff_t rs, ptrdiff_t ps, int fx, int fz,
+                        const FrameSetup& fs, const ShadingTables& t, const CompositeConsts& k,
+                        PixelAccum& px) {
+  constexpr int one = 1 << F;
+  const ptrdiff_t ox = fx >= 0 ? 1 : -1, oz = fz >= 0 ? ps : -ps;
+  const int wx = std::abs(fx), wz = std::abs(fz);
+  int density;
+  if ((fx | fz) == 0) {
+    density = int(p[0]) << kDensityFracBits;
+  } else {
+    const int64_t a = int64_t(p[0]) * (one - wx) + int64_t(p[ox]) * wx;
+    const int64_t b = int64_t(p[oz]) * (one - wx) + int64_t(p[oz + ox]) * wx;
+    const int64_t sum = a * (one - wz) + b * wz;
+    constexpr int shift = 2 * F - kDensityFracBits;
+    if constexpr (shift <= 0)
+      density = int(sum << -shift);
+    else
+      density = int((sum + (int64_t(1) << (shift - 1))) >> shift);
+  }
+  uint64_t alpha = opacityAt(t, density);
+  if (alpha == 0) return false;
+  // gradientTerms at fixed offsets (the window's neighbour column ox, plane oz).
+  auto rowDiff = [&](ptrdiff_t o) { return int64_t(int(p[o + rs]) - int(p[o - rs])); };
+  const int64_t row = (rowDiff(0) * (one - wx) + rowDiff(ox) * wx) * (one - wz) +
+                      (rowDiff(oz) * (one - wx) + rowDiff(oz + ox) * wx) * wz;
+  const int64_t col =
+      int64_t(int(p[1]) - int(p[-1])) * (one - wz) + int64_t(int(p[oz + 1]) - int(p[oz - 1])) * wz;
+  const int64_t plane = int64_t(int(p[ps]) - int(p[-ps])) * (one - wx) +
+                        int64_t(int(p[ox + ps]) - int(p[ox - ps])) * wx;
+  uint32_t shade = 0;
+  float gradMag = 0;
+  shadeFromTerms(GradientTerms{row, col, plane}, F, fs, t, shade, gradMag);
+  // compositeSample's composite case, the opacity already known.
+  if (t.gradientWeighted) {
+    const float q = k.gradRefPow2 ? gradMag * k.invGradRef : gradMag / t.gradRef;
+    const uint64_t gw = uint64_t(std::min(1.0f, q) * k.opacityScale + 0.5f);
+    alpha = (alpha * gw + (uint64_t(1) << (t.opacityBits - 1))) >> t.opacityBits;
+  }
+  if (alpha == 0) return true;
+  const uint64_t oneA = uint64_t(1) << t.accumBits;
+  const uint64_t w =
+      ((oneA - px.a) * alpha + (uint64_t(1) << (t.opacityBits - 1))) >> t.opacityBits;
+  px.c += uint32_t((w * shade + (uint64_t(1) << (t.shadeBits - 1))) >> t.shadeBits);
+  px.a += uint32_t(w);
+  if (px.a >= t.opaqueLimit) px.done = true;
+  return true;
+}
+
 // The pixel's 8-bit value.
 uint8_t pixelValue(const ShadingTables& t, const PixelAccum& px);
 
