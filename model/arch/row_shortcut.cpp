@@ -120,38 +120,49 @@ bool rowCannotLoseSlots(const FrameSetup& fs, int row, std::vector<int>& active)
   const RayRegs* rays = &fs.rays[size_t(row) * width];
   const int64_t gap = one * (std::abs(dx) + dz);
   auto cross = [&](int j) { return int64_t(rays[j].rx) * dz - int64_t(rays[j].rz) * dx; };
-  // Neighbouring rays' offsets take few values (the DSP's rounding): the answers so far.
+  // Neighbouring rays' offsets take few values (the DSP's rounding): the answers so far, the
+  // last one asked first.
   struct Known {
     int64_t x, z;
     bool shares;
   };
   Known known[16];
-  int nKnown = 0;
+  int nKnown = 0, last = 0;
   auto shares = [&](int64_t ox, int64_t oz) {
+    if (nKnown > 0 && known[last].x == ox && known[last].z == oz) return known[last].shares;
     for (int i = 0; i < nKnown; ++i)
-      if (known[i].x == ox && known[i].z == oz) return known[i].shares;
+      if (known[i].x == ox && known[i].z == oz) {
+        last = i;
+        return known[i].shares;
+      }
     const bool r = sharesWithRepeat(ox, oz, dx, dz, one) || sharesWithRepeat(-ox, -oz, dx, dz, one);
-    known[nKnown < 16 ? nKnown++ : 15] = Known{ox, oz, r};
+    last = nKnown < 16 ? nKnown++ : 15;
+    known[last] = Known{ox, oz, r};
     return r;
   };
   for (int first = 0; first < width; first += C) {
-    const int last = std::min(width, first + C) - 1;
-    active.clear();
-    for (int j = first; j <= last; ++j)
-      if (rays[j].active) active.push_back(j);
-    const size_t n = active.size();
-    for (size_t i = 0; i + 1 < n; ++i) {
-      const int a = active[i], b = active[i + 1];
-      if (i + 2 < n) {
+    const int end = std::min(width, first + C);
+    // The pass's active rays in order, as they come: the two before hold their cross products.
+    int prev = -1, prev2 = -1;
+    int64_t cPrev = 0, cPrev2 = 0;
+    for (int j = first; j < end; ++j) {
+      if (!rays[j].active) continue;
+      const int64_t c = cross(j);
+      if (prev2 >= 0) {
         // Ordered along the cross product, every second ray a gap apart.
-        const int64_t c0 = cross(a), c1 = cross(b), c2 = cross(active[i + 2]);
-        if (!((c0 < c1 && c1 < c2) || (c0 > c1 && c1 > c2))) return false;
-        if (std::abs(c2 - c0) < gap) return false;
+        if (!((cPrev2 < cPrev && cPrev < c) || (cPrev2 > cPrev && cPrev > c))) return false;
+        if (std::abs(c - cPrev2) < gap) return false;
       }
-      const int64_t ox = int64_t(rays[b].rx) - rays[a].rx, oz = int64_t(rays[b].rz) - rays[a].rz;
-      if (shares(ox, oz)) return false;
+      if (prev >= 0 &&
+          shares(int64_t(rays[j].rx) - rays[prev].rx, int64_t(rays[j].rz) - rays[prev].rz))
+        return false;
+      prev2 = prev;
+      cPrev2 = cPrev;
+      prev = j;
+      cPrev = c;
     }
   }
+  (void)active;
   return true;
 }
 
