@@ -104,6 +104,8 @@ void renderRowShortcut(const FrameSetup& fs, const WarpedVolume& warped,
         shaded += compositeAt<kF>(p, rs, ps, fx, fz, fs, tables, composite, px);
         return px.done;
       }
+    if constexpr (kF != 0)
+      if (mip && !vyfrac) return mipAt<kF>(p, ps, fx, fz, px);  // never shaded
     const int density = vyfrac ? windowDensityRows(windowAt(warped, x, row, z), fx, fz, fmt)
                                : sampleDensityAt(p, ps, fx, fz, F);
     uint32_t shade = 0;
@@ -267,10 +269,18 @@ Image render(const Volume& vol, const ViewDecomposition& view, const RenderParam
     const std::array<bool, 256> classes = occupancyClasses(p, formats);
     activeFrom = int(std::find(classes.begin(), classes.end(), true) - classes.begin());
   }
+  // Each thread's slot scratch, kept for the next frame (a fresh one is a zeroed allocation
+  // of Lx Lz words a frame, and its page faults): stamps of earlier frames are stale anyway.
+  static thread_local std::vector<RowScratch> scratchStorage;
+  std::vector<RowScratch>& scratches = scratchStorage;
+  const size_t cells = size_t(fs.dims[0]) * fs.dims[2];
+  scratches.resize(size_t(threads));
+  for (RowScratch& s : scratches)
+    if (s.slot.size() != cells || s.current >= (1u << 28)) s = RowScratch(cells);
   auto work = [&](int t) {
     // Counters stay in this thread's frame until the end: shared cache lines would make
     // every sample of every thread contend for them.
-    RowScratch scratch(size_t(fs.dims[0]) * fs.dims[2]);
+    RowScratch& scratch = scratches[size_t(t)];
     RowCounters rc;
     uint64_t shadedHere = 0;
     ShortcutScratch sc;

@@ -280,6 +280,32 @@ inline bool compositeAt(const uint8_t* p, ptrdiff_t rs, ptrdiff_t ps, int fx, in
   return true;
 }
 
+// A mip sample of a warped volume without vyfrac: sampleDensityAt and compositeSample's mip
+// case in one (bit-identical). Returns whether the pixel is done.
+template <int F>
+inline bool mipAt(const uint8_t* p, ptrdiff_t ps, int fx, int fz, PixelAccum& px) {
+  int density;
+  if ((fx | fz) == 0) {
+    density = int(p[0]) << kDensityFracBits;
+  } else {
+    constexpr int one = 1 << F;
+    const ptrdiff_t ox = fx >= 0 ? 1 : -1, oz = fz >= 0 ? ps : -ps;
+    const int wx = std::abs(fx), wz = std::abs(fz);
+    const int64_t a = int64_t(p[0]) * (one - wx) + int64_t(p[ox]) * wx;
+    const int64_t b = int64_t(p[oz]) * (one - wx) + int64_t(p[oz + ox]) * wx;
+    const int64_t sum = a * (one - wz) + b * wz;
+    constexpr int shift = 2 * F - kDensityFracBits;
+    if constexpr (shift <= 0)
+      density = int(sum << -shift);
+    else
+      density = int((sum + (int64_t(1) << (shift - 1))) >> shift);
+  }
+  const int rounded = (density + (1 << (kDensityFracBits - 1))) >> kDensityFracBits;
+  if (rounded > px.maxDensity) px.maxDensity = uint8_t(rounded);
+  px.done = px.maxDensity == 255;
+  return px.done;
+}
+
 // The pixel's 8-bit value.
 uint8_t pixelValue(const ShadingTables& t, const PixelAccum& px);
 
