@@ -10,6 +10,7 @@
 #include "model/arch/arch.h"
 #include "model/arch/overflow.h"
 #include "model/arch/pe_types.h"
+#include "model/arch/ray_array.h"
 #include "model/arch/view.h"
 #include "stimuli/errors.h"
 #include "tb/stability/stability_study.h"
@@ -121,4 +122,41 @@ TEST_CASE("property: the overflow count sees a register too narrow for its value
   CHECK(countRegisterOverflows(fs) == 0);
   fs.fmt.rowBits = 1;  // V_y: 3 integer bits cannot hold 64 rows
   CHECK(countRegisterOverflows(fs) > 0);
+}
+
+TEST_CASE("property: the overflow count's early exit equals counting ray by ray",
+          "[property][formats]") {
+  // countRegisterOverflows skips its per-ray loop when the ends every active ray can reach
+  // fit the ray registers; with the coordinate bits narrowed they do not, and the loop runs.
+  // Both against the count taken ray by ray here.
+  const uint32_t seed = GENERATE(range(3101u, 3111u));
+  RandomCase c = randomCase(seed);
+  INFO("seed " << seed);
+  FrameSetup fs;
+  initialiseFrame(decomposeView(c.theta, c.phi), c.dims, 64, 64, c.f, fs);
+  const uint64_t warpAndIncrements = [&] {
+    FrameSetup none = fs;
+    none.rays.clear();
+    return countRegisterOverflows(none);
+  }();
+  for (int narrower : {0, 1, 2, 3}) {
+    FrameSetup n = fs;
+    n.fmt.coordBits = std::max(1, fs.fmt.coordBits - narrower);
+    const RayPeWidths rw = rayPeWidths(n.fmt);
+    const int F = n.fmt.rayFracBits;
+    uint64_t rays = 0;
+    for (const RayRegs& r : n.rays) {
+      if (!r.active) continue;
+      const int64_t k = raySampleCount(r, n.rayDx, n.rayDz, n.dims[0], n.dims[2], F);
+      rays += !fitsSigned(r.rx, rw.reg) + !fitsSigned(r.rz, rw.reg) +
+              !fitsSigned(r.rx + k * n.rayDx, rw.reg) + !fitsSigned(r.rz + k * n.rayDz, rw.reg);
+    }
+    FrameSetup none = n;
+    none.rays.clear();
+    INFO("coordinate bits " << n.fmt.coordBits);
+    CHECK(countRegisterOverflows(n) == countRegisterOverflows(none) + rays);
+    if (narrower == 0) CHECK(rays == 0);
+    if (narrower == 3) CHECK(rays > 0);
+  }
+  CHECK(warpAndIncrements == 0);
 }
