@@ -120,24 +120,30 @@ bool rowCannotLoseSlots(const FrameSetup& fs, int row, std::vector<int>& active)
   const RayRegs* rays = &fs.rays[size_t(row) * width];
   const int64_t gap = one * (std::abs(dx) + dz);
   auto cross = [&](int j) { return int64_t(rays[j].rx) * dz - int64_t(rays[j].rz) * dx; };
-  // Neighbouring rays' offsets take few values (the DSP's rounding): the answers so far, the
-  // last one asked first.
+  // Neighbouring rays' offsets take few values (the DSP's rounding), and the answer for an
+  // offset depends only on it and the frame's increments: a thread's answers so far, in a
+  // direct-mapped table kept from row to row (and frame to frame while the increments stay).
   struct Known {
-    int64_t x, z;
-    bool shares;
+    int64_t x = 0, z = 0;
+    bool valid = false, shares = false;
   };
-  Known known[16];
-  int nKnown = 0, last = 0;
+  struct Answers {
+    int64_t dx = 0, dz = 0, one = 0;
+    std::vector<Known> table = std::vector<Known>(1024);
+  };
+  static thread_local Answers answers;
+  Answers& known = answers;
+  if (known.dx != dx || known.dz != dz || known.one != one) {
+    known.dx = dx;
+    known.dz = dz;
+    known.one = one;
+    std::fill(known.table.begin(), known.table.end(), Known{});
+  }
   auto shares = [&](int64_t ox, int64_t oz) {
-    if (nKnown > 0 && known[last].x == ox && known[last].z == oz) return known[last].shares;
-    for (int i = 0; i < nKnown; ++i)
-      if (known[i].x == ox && known[i].z == oz) {
-        last = i;
-        return known[i].shares;
-      }
+    Known& k = known.table[size_t(uint64_t(ox * 40503 + oz * 9973) & 1023)];
+    if (k.valid && k.x == ox && k.z == oz) return k.shares;
     const bool r = sharesWithRepeat(ox, oz, dx, dz, one) || sharesWithRepeat(-ox, -oz, dx, dz, one);
-    last = nKnown < 16 ? nKnown++ : 15;
-    known[last] = Known{ox, oz, r};
+    k = Known{ox, oz, true, r};
     return r;
   };
   for (int first = 0; first < width; first += C) {
