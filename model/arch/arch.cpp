@@ -97,8 +97,9 @@ void renderRowShortcut(const FrameSetup& fs, const WarpedVolume& warped,
   // Composite with the paper's datapath: the one-pass form (shading.h, compositeAt).
   const CompositeConsts composite(tables);
   const bool compositeFast = kF != 0 && tables.mode == Mode::Composite && !accurate;
+  const uint8_t* const rowBase = &warped.voxels[warped.index(0, row, 0)];  // x = z = 0
   auto evaluate = [&](PixelAccum& px, int x, int z, int fx, int fz) {
-    const uint8_t* p = &warped.voxels[warped.index(x, row, z)];
+    const uint8_t* p = rowBase + z * ps + x;  // warped.index(x, row, z)
     if constexpr (kF != 0)
       if (compositeFast) {
         shaded += compositeAt<kF>(p, rs, ps, fx, fz, fs, tables, composite, px);
@@ -158,8 +159,8 @@ void renderRowShortcut(const FrameSetup& fs, const WarpedVolume& warped,
     return repeats ? firstRepeatOf(ray, dx, dz, limit, F) : RowGeometry::kNone;
   };
   const int B = RowBlocks::kShift;
-  const int64_t M = int64_t(1) << (F + B);  // a block's side in register units
   const RaySteps steps(dx, dz);
+  const BlockSteps blockSteps(F, B, dx, dz);
   for (int first = 0; first < width; first += C) {
     const int last = std::min(width, first + C) - 1;
     const int rayLz = fs.rayLimitZ(fs.passOf(row, first));
@@ -178,32 +179,26 @@ void renderRowShortcut(const FrameSetup& fs, const WarpedVolume& warped,
       int doneZ = -1;
       // Only the steps inside the row's box of blocks can be evaluated.
       const RayBoxSteps box = b.any ? rayBoxSteps(b, steps, ray, F, count) : RayBoxSteps{};
-      for (int64_t k = box.first; k < box.end;) {
-        const int64_t rxk = ray.rx + k * dx, rzk = ray.rz + k * dz;
-        const int bx = int(rxk >> (F + B)), bz = int(rzk >> (F + B));
-        // The steps to the block's far side in z and in x (registers are >= 0 inside).
-        int64_t n = steps.byDz.ceilOf(M - (rzk & (M - 1)));
-        if (dx > 0) n = std::min(n, steps.byDx.ceilOf(M - (rxk & (M - 1))));
-        if (dx < 0) n = std::min(n, steps.byDx.floorOf(rxk & (M - 1)) + 1);
-        const int64_t end = std::min(count, k + n);
-        const uint8_t blockMax = b.block[size_t(bz) * b.nbx + bx];
+      // Block by block (row_shortcut.h, BlockWalk: the steps to each block's far side).
+      BlockWalk walk(blockSteps, ray, box.first);
+      for (int64_t k = box.first; k < box.end; walk.advance(blockSteps)) {
+        const int64_t end = std::min(count, walk.next());
+        const uint8_t blockMax = b.block[size_t(walk.bz) * b.nbx + walk.bx];
         if (inert(blockMax, px)) {
           k = end;
           continue;
         }
-        int32_t rx = int32_t(rxk), rz = int32_t(rzk);
+        int32_t rx = int32_t(ray.rx + k * dx), rz = int32_t(ray.rz + k * dz);
         for (; k < end; ++k, rx += dx, rz += dz) {
           const int z = cellOf(rz, F);
           if (evaluate(px, cellOf(rx, F), z, fractionOf(rx, F), fractionOf(rz, F))) {
             doneZ = z;
             break;
           }
-          if (mip && inert(blockMax, px)) {
-            ++k;
-            break;
-          }
+          if (mip && inert(blockMax, px)) break;  // the rest of the block cannot raise it
         }
         if (doneZ >= 0) break;
+        k = end;
       }
       if (ertLatency > 0) {
         // Early ray termination: the samples before the stop plane, as walkRow's break.

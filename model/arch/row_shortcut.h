@@ -136,6 +136,86 @@ inline RayBoxSteps rayBoxSteps(const RowBlocks& b, const RaySteps& s, const RayR
   return r;
 }
 
+// A ray's steps block by block, with a divider only at its start: the steps at which it next
+// enters a new plane and a new column of blocks (side M = 2^(F + shift) register units),
+// each moved on by the quotient and remainder of M by the increment, in exact integers.
+// |dx|, dz <= M, so a step crosses at most one side along each axis.
+struct BlockSteps {
+  int shift = 0;  // F + the blocks' shift
+  int64_t M = 1, dx = 0, dz = 1, adx = 0;
+  int64_t qz = 0, rz = 0, qx = 0, rx = 0;  // M = qz dz + rz = qx |dx| + rx
+  BlockSteps(int F, int blockShift, int32_t dx_, int32_t dz_)
+      : shift(F + blockShift),
+        M(int64_t(1) << (F + blockShift)),
+        dx(dx_),
+        dz(dz_),
+        adx(std::abs(int64_t(dx_))) {
+    qz = M / dz;
+    rz = M % dz;
+    if (adx > 0) {
+      qx = M / adx;
+      rx = M % adx;
+    }
+  }
+};
+struct BlockWalk {
+  static constexpr int64_t kNever = std::numeric_limits<int64_t>::max();
+  int bx = 0, bz = 0;           // the block of the current step
+  int64_t kz = 0, kx = kNever;  // the first steps in the next block plane and column
+  int64_t remZ = 0, remX = 0;   // kz dz - (z side - R_z start); for x likewise (see next)
+  // At step k0 of the ray (inside the volume: registers >= 0).
+  BlockWalk(const BlockSteps& s, const RayRegs& ray, int64_t k0) {
+    const int64_t x0 = ray.rx, z0 = ray.rz, xk = x0 + k0 * s.dx, zk = z0 + k0 * s.dz;
+    bx = int(xk >> s.shift);
+    bz = int(zk >> s.shift);
+    const int64_t nz = (int64_t(bz + 1) << s.shift) - z0;  // > 0
+    kz = (nz + s.dz - 1) / s.dz;
+    remZ = kz * s.dz - nz;
+    if (s.dx > 0) {
+      const int64_t nx = (int64_t(bx + 1) << s.shift) - x0;
+      kx = (nx + s.dx - 1) / s.dx;
+      remX = kx * s.dx - nx;
+    } else if (s.dx < 0) {  // the first step below the block's low side: floor(n / |dx|) + 1
+      const int64_t nx = x0 - (int64_t(bx) << s.shift);  // >= 0
+      kx = nx / s.adx + 1;
+      remX = nx - (kx - 1) * s.adx;
+    }
+  }
+  // The first step past the current block.
+  int64_t next() const { return std::min(kz, kx); }
+  // Into the next block.
+  void advance(const BlockSteps& s) {
+    const int64_t e = next();
+    if (kz == e) {
+      ++bz;
+      kz += s.qz;
+      remZ -= s.rz;
+      if (remZ < 0) {
+        remZ += s.dz;
+        ++kz;
+      }
+    }
+    if (kx == e) {
+      kx += s.qx;
+      if (s.dx > 0) {
+        ++bx;
+        remX -= s.rx;
+        if (remX < 0) {
+          remX += s.adx;
+          ++kx;
+        }
+      } else {
+        --bx;
+        remX += s.rx;
+        if (remX >= s.adx) {
+          remX -= s.adx;
+          ++kx;
+        }
+      }
+    }
+  }
+};
+
 // The index of a ray's first sample in the cell of the one before it, among its first
 // `limit` samples (RowGeometry::kNone: none).
 inline int64_t firstRepeatOf(const RayRegs& ray, int32_t dx, int32_t dz, int64_t limit, int F) {
