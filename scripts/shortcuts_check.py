@@ -118,7 +118,9 @@ def main():
                ["--accuracy", "3"], ["--accuracy", "3", "--skip", "2", "--slots", "3"]]
     checked = 0
     for opt in options:
-        cmd = [frames, "--volume", a.brain, "--size", "128", "--views", "0:0,130:75",
+        # 50:75: rays stepping up x (130:75 steps down; the block walk has both); 250:35 loses
+        # slots (the exact walk)
+        cmd = [frames, "--volume", a.brain, "--size", "128", "--views", "0:0,130:75,50:75,250:35",
                "--modes", "surface,composite,mip", "--threshold", "40", "--tf", "0,24,1",
                "--gradient-opacity", "--check"] + opt
         r = subprocess.run(cmd, capture_output=True, text=True)
