@@ -225,7 +225,10 @@ struct CompositeConsts {
   float shadeScale = 0.0f, opacityScale = 0.0f;
   explicit CompositeConsts(const ShadingTables& t) {
     int e = 0;
-    gradRefPow2 = t.gradRef > 0.0f && std::frexp(t.gradRef, &e) == 0.5f;
+    // (and its reciprocal a normal float: then x / gradRef and x * (1 / gradRef) are one
+    // exact value, rounded once)
+    gradRefPow2 =
+        t.gradRef > 0.0f && std::frexp(t.gradRef, &e) == 0.5f && std::isnormal(1.0f / t.gradRef);
     invGradRef = gradRefPow2 ? 1.0f / t.gradRef : 0.0f;
     shadeScale = float(1u << t.shadeBits);
     opacityScale = float(1u << t.opacityBits);
