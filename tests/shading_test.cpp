@@ -10,18 +10,29 @@
 
 using namespace vr;
 
+namespace {
+
+// A warped volume of lx x rows x lz voxels from value(), the zero border outside (as
+// warpVolume leaves it).
+template <class Value>
+WarpedVolume warpedOf(int lx, int rows, int lz, Value&& value) {
+  WarpedVolume w;
+  w.lx = lx;
+  w.rows = rows;
+  w.lz = lz;
+  w.voxels.assign(size_t(w.lx + 2) * (w.rows + 2) * (w.lz + 2), 0);
+  for (int z = 0; z < w.lz; ++z)
+    for (int r = 0; r < w.rows; ++r)
+      for (int x = 0; x < w.lx; ++x) w.voxels[w.index(x, r, z)] = uint8_t(value());
+  return w;
+}
+
+}  // namespace
+
 TEST_CASE("shading: the window's density equals the warped volume's", "[shading]") {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> voxel(0, 255);
-  WarpedVolume w;
-  w.lx = 6;
-  w.rows = 5;
-  w.lz = 4;
-  w.voxels.assign(size_t(w.lx + 2) * (w.rows + 2) * (w.lz + 2), 0);
-  // Data inside, the zero border outside (as warpVolume leaves it).
-  for (int z = 0; z < w.lz; ++z)
-    for (int r = 0; r < w.rows; ++r)
-      for (int x = 0; x < w.lx; ++x) w.voxels[w.index(x, r, z)] = uint8_t(voxel(rng));
+  const WarpedVolume w = warpedOf(6, 5, 4, [&] { return voxel(rng); });
   for (int F : {4, 8, 12}) {
     std::uniform_int_distribution<int> frac(-(1 << (F - 1)), (1 << (F - 1)) - 1);
     for (int i = 0; i < 2000; ++i) {
@@ -41,15 +52,7 @@ TEST_CASE("shading: compositeAt and mipAt equal the pipeline's steps one by one"
   // opacities and gradients of 0 occur), fractions, pixel states and views, for gradient
   // weights by a power of two and by another reference, and without them.
   std::mt19937 rng(17);
-  WarpedVolume w;
-  w.lx = 7;
-  w.rows = 5;
-  w.lz = 6;
-  w.voxels.assign(size_t(w.lx + 2) * (w.rows + 2) * (w.lz + 2), 0);
-  for (int z = 0; z < w.lz; ++z)
-    for (int r = 0; r < w.rows; ++r)
-      for (int x = 0; x < w.lx; ++x)
-        w.voxels[w.index(x, r, z)] = rng() % 4 == 0 ? 0 : uint8_t(rng() % 256);
+  const WarpedVolume w = warpedOf(7, 5, 6, [&] { return rng() % 4 == 0 ? 0u : rng() % 256; });
   const ptrdiff_t rs = ptrdiff_t(w.rowStride()), ps = ptrdiff_t(w.planeStride());
   constexpr int F = 8;
   std::uniform_int_distribution<int> frac(-(1 << (F - 1)), (1 << (F - 1)) - 1);

@@ -12,16 +12,25 @@ void maxInto(uint8_t* __restrict col, const uint8_t* __restrict p, int n) {
   for (int k = 0; k < n; ++k) col[k] = p[k] > col[k] ? p[k] : col[k];
 }
 
+// out[k] = max(in[k], in[k + d]) for k < n (in holds n + d values; distinct arrays).
+void maxOfNext(uint8_t* __restrict out, const uint8_t* __restrict in, int d, int n) {
+  for (int k = 0; k < n; ++k) out[k] = in[k + d] > in[k] ? in[k + d] : in[k];
+}
+
 }  // namespace
 
 void buildRowBlocks(const WarpedVolume& w, int row, bool rowsToo, RowBlocks& b) {
+  static_assert(RowBlocks::kBlock == 8, "the column fold below takes 8 + 2 columns a block");
   const int lx = w.lx, lz = w.lz, B = RowBlocks::kBlock;
   b.nbx = (lx + B - 1) / B;
   b.nbz = (lz + B - 1) / B;
   const int nbx = b.nbx;
   b.block.assign(size_t(b.nbz) * nbx, 0);
-  b.plane.resize(size_t(lx + 2));
-  uint8_t* col = b.plane.data();  // per x + 1: the largest voxel of the block's planes and rows
+  // col[x + 1]: the largest voxel at x of the block's planes and rows, zero past x = lx; then
+  // its maxima of 2, 4 and 8 neighbouring columns (m2[k]: col[k..k + 1], and so on).
+  const int n = nbx * B + 16;
+  b.plane.assign(size_t(4) * n, 0);
+  uint8_t *col = b.plane.data(), *m2 = col + n, *m4 = m2 + n, *m8 = m4 + n;
   bool any = false;
   for (int bz = 0; bz < b.nbz; ++bz) {
     // The block's planes and one either side (the border planes are zero).
@@ -35,11 +44,15 @@ void buildRowBlocks(const WarpedVolume& w, int row, bool rowsToo, RowBlocks& b) 
         maxInto(col, p, lx + 2);
       }
     if (!filled) continue;
-    // Each brick's columns and one either side: x in [B bx - 1, B bx + B], col index x + 1.
+    // Each brick's columns and one either side: x in [B bx - 1, B bx + B], col indices
+    // B bx .. B bx + 9 (past lx + 1 they are zero): m8 of the first eight, m2 of the last two.
+    const int span = nbx * B + 2;
+    maxOfNext(m2, col, 1, span);
+    maxOfNext(m4, m2, 2, span);
+    maxOfNext(m8, m4, 4, span);
     uint8_t* out = &b.block[size_t(bz) * nbx];
     for (int bx = 0; bx < nbx; ++bx) {
-      uint8_t m = 0;
-      for (int k = bx * B; k <= std::min(lx + 1, bx * B + B + 1); ++k) m = std::max(m, col[k]);
+      const uint8_t m = std::max(m8[bx * B], m2[bx * B + 8]);
       out[bx] = m;
       any = any || m != 0;
     }

@@ -241,20 +241,7 @@ inline bool compositeAt(const uint8_t* p, ptrdiff_t rs, ptrdiff_t ps, int fx, in
   constexpr int one = 1 << F;
   const ptrdiff_t ox = fx >= 0 ? 1 : -1, oz = fz >= 0 ? ps : -ps;
   const int wx = std::abs(fx), wz = std::abs(fz);
-  int density;
-  if ((fx | fz) == 0) {
-    density = int(p[0]) << kDensityFracBits;
-  } else {
-    const int64_t a = int64_t(p[0]) * (one - wx) + int64_t(p[ox]) * wx;
-    const int64_t b = int64_t(p[oz]) * (one - wx) + int64_t(p[oz + ox]) * wx;
-    const int64_t sum = a * (one - wz) + b * wz;
-    constexpr int shift = 2 * F - kDensityFracBits;
-    if constexpr (shift <= 0)
-      density = int(sum << -shift);
-    else
-      density = int((sum + (int64_t(1) << (shift - 1))) >> shift);
-  }
-  uint64_t alpha = opacityAt(t, density);
+  uint64_t alpha = opacityAt(t, sampleDensityAt(p, ps, fx, fz, F));
   if (alpha == 0) return false;
   // gradientTerms at fixed offsets (the window's neighbour column ox, plane oz).
   auto rowDiff = [&](ptrdiff_t o) { return int64_t(int(p[o + rs]) - int(p[o - rs])); };
@@ -287,22 +274,7 @@ inline bool compositeAt(const uint8_t* p, ptrdiff_t rs, ptrdiff_t ps, int fx, in
 // case in one (bit-identical). Returns whether the pixel is done.
 template <int F>
 inline bool mipAt(const uint8_t* p, ptrdiff_t ps, int fx, int fz, PixelAccum& px) {
-  int density;
-  if ((fx | fz) == 0) {
-    density = int(p[0]) << kDensityFracBits;
-  } else {
-    constexpr int one = 1 << F;
-    const ptrdiff_t ox = fx >= 0 ? 1 : -1, oz = fz >= 0 ? ps : -ps;
-    const int wx = std::abs(fx), wz = std::abs(fz);
-    const int64_t a = int64_t(p[0]) * (one - wx) + int64_t(p[ox]) * wx;
-    const int64_t b = int64_t(p[oz]) * (one - wx) + int64_t(p[oz + ox]) * wx;
-    const int64_t sum = a * (one - wz) + b * wz;
-    constexpr int shift = 2 * F - kDensityFracBits;
-    if constexpr (shift <= 0)
-      density = int(sum << -shift);
-    else
-      density = int((sum + (int64_t(1) << (shift - 1))) >> shift);
-  }
+  const int density = sampleDensityAt(p, ps, fx, fz, F);  // F a constant here
   const int rounded = (density + (1 << (kDensityFracBits - 1))) >> kDensityFracBits;
   if (rounded > px.maxDensity) px.maxDensity = uint8_t(rounded);
   px.done = px.maxDensity == 255;
