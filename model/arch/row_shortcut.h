@@ -27,10 +27,18 @@ struct RowBlocks {
   std::vector<uint8_t> plane;  // scratch: per plane, the bricks' maxima
   bool any = false;            // some block holds a non-zero voxel
   uint8_t at(int x, int z) const { return block[size_t(z >> kShift) * nbx + (x >> kShift)]; }
+  // rowBox: the blocks whose maximum reaches `from` lie in columns bx0..bx1 and planes
+  // bz0..bz1 of blocks (bx0 > bx1: none).
+  int bx0 = 0, bx1 = -1, bz0 = 0, bz1 = -1;
 };
 
 // The blocks of ray-array row `row` of a warped volume (rowsToo: vyfrac's rows either side).
 void buildRowBlocks(const WarpedVolume& w, int row, bool rowsToo, RowBlocks& b);
+
+// The box of the blocks of b whose maximum is at least `from` (the blocks not inert for a
+// pixel before its first sample: any other is inert for the whole ray, a pixel's bound only
+// rising in mip).
+void rowBox(RowBlocks& b, int from);
 
 // A row's geometric counters (samples, slots, runs: everything walkRow counts but the early
 // ray termination's cuts), which depend only on its rays and its passes' plane limits, not on
@@ -95,6 +103,116 @@ struct RaySteps {
     if (dx > 0) k = std::min(k, byDx.ceilOf((int64_t(lx) << F) - r.rx));
     if (dx < 0) k = std::min(k, byDx.floorOf(r.rx) + 1);
     return k;
+  }
+};
+
+// The steps [first, end) of a ray's `count` samples that can lie in the row's box of blocks
+// (a superset, one step wider either side: the walk tests each block inside it anyway).
+struct RayBoxSteps {
+  int64_t first = 0, end = 0;
+};
+inline RayBoxSteps rayBoxSteps(const RowBlocks& b, const RaySteps& s, const RayRegs& ray, int F,
+                               int64_t count) {
+  RayBoxSteps r;
+  if (b.bx0 > b.bx1 || count <= 0) return r;
+  const int shift = F + RowBlocks::kShift;
+  const int64_t rx = ray.rx, rz = ray.rz;
+  const int64_t x0 = int64_t(b.bx0) << shift, x1 = int64_t(b.bx1 + 1) << shift;
+  const int64_t z0 = int64_t(b.bz0) << shift, z1 = int64_t(b.bz1 + 1) << shift;
+  // R_z grows: inside from the first step at z0 to the first at z1.
+  int64_t first = s.byDz.ceilOf(z0 - rz), end = s.byDz.ceilOf(z1 - rz);
+  if (s.dx > 0) {
+    first = std::max(first, s.byDx.ceilOf(x0 - rx));
+    end = std::min(end, s.byDx.ceilOf(x1 - rx));
+  } else if (s.dx < 0) {  // R_x falls: inside from the first step below x1 to the first below x0
+    if (rx >= x1) first = std::max(first, s.byDx.floorOf(rx - x1) + 1);
+    end = std::min(end, rx >= x0 ? s.byDx.floorOf(rx - x0) + 1 : 0);
+  } else if (rx < x0 || rx >= x1) {
+    end = 0;
+  }
+  r.first = std::max<int64_t>(0, first - 1);
+  r.end = std::min(count, end + 1);
+  if (r.end < r.first) r.end = r.first;
+  return r;
+}
+
+// A ray's steps block by block, with a divider only at its start: the steps at which it next
+// enters a new plane and a new column of blocks (side M = 2^(F + shift) register units),
+// each moved on by the quotient and remainder of M by the increment, in exact integers.
+// |dx|, dz <= M, so a step crosses at most one side along each axis.
+struct BlockSteps {
+  int shift = 0;  // F + the blocks' shift
+  int64_t M = 1, dx = 0, dz = 1, adx = 0;
+  int64_t qz = 0, rz = 0, qx = 0, rx = 0;  // M = qz dz + rz = qx |dx| + rx
+  BlockSteps(int F, int blockShift, int32_t dx_, int32_t dz_)
+      : shift(F + blockShift),
+        M(int64_t(1) << (F + blockShift)),
+        dx(dx_),
+        dz(dz_),
+        adx(std::abs(int64_t(dx_))) {
+    qz = M / dz;
+    rz = M % dz;
+    if (adx > 0) {
+      qx = M / adx;
+      rx = M % adx;
+    }
+  }
+};
+struct BlockWalk {
+  static constexpr int64_t kNever = std::numeric_limits<int64_t>::max();
+  int bx = 0, bz = 0;           // the block of the current step
+  int64_t kz = 0, kx = kNever;  // the first steps in the next block plane and column
+  int64_t remZ = 0, remX = 0;   // kz dz - (z side - R_z start); for x likewise (see next)
+  // At step k0 of the ray (inside the volume: registers >= 0).
+  BlockWalk(const BlockSteps& s, const RayRegs& ray, int64_t k0) {
+    const int64_t x0 = ray.rx, z0 = ray.rz, xk = x0 + k0 * s.dx, zk = z0 + k0 * s.dz;
+    bx = int(xk >> s.shift);
+    bz = int(zk >> s.shift);
+    const int64_t nz = (int64_t(bz + 1) << s.shift) - z0;  // > 0
+    kz = (nz + s.dz - 1) / s.dz;
+    remZ = kz * s.dz - nz;
+    if (s.dx > 0) {
+      const int64_t nx = (int64_t(bx + 1) << s.shift) - x0;
+      kx = (nx + s.dx - 1) / s.dx;
+      remX = kx * s.dx - nx;
+    } else if (s.dx < 0) {  // the first step below the block's low side: floor(n / |dx|) + 1
+      const int64_t nx = x0 - (int64_t(bx) << s.shift);  // >= 0
+      kx = nx / s.adx + 1;
+      remX = nx - (kx - 1) * s.adx;
+    }
+  }
+  // The first step past the current block.
+  int64_t next() const { return std::min(kz, kx); }
+  // Into the next block.
+  void advance(const BlockSteps& s) {
+    const int64_t e = next();
+    if (kz == e) {
+      ++bz;
+      kz += s.qz;
+      remZ -= s.rz;
+      if (remZ < 0) {
+        remZ += s.dz;
+        ++kz;
+      }
+    }
+    if (kx == e) {
+      kx += s.qx;
+      if (s.dx > 0) {
+        ++bx;
+        remX -= s.rx;
+        if (remX < 0) {
+          remX += s.adx;
+          ++kx;
+        }
+      } else {
+        --bx;
+        remX += s.rx;
+        if (remX >= s.adx) {
+          remX -= s.adx;
+          ++kx;
+        }
+      }
+    }
   }
 };
 
