@@ -363,8 +363,7 @@ OccupancyMapCost occupancyMapCost(const std::array<int, 3>& dims, int brick, int
       {"read side: last plane comparator", Component::equalBit, double(coordBits)},
       {"plane mask: header and skip decode (mask bits, span, token select)", Component::logicGate,
        4.0},
-      {"read side: band comparators (x >= x0, x <= x1)", Component::magnitudeBit,
-       2.0 * coordBits},
+      {"read side: band comparators (x >= x0, x <= x1)", Component::magnitudeBit, 2.0 * coordBits},
       {"read side: zero column (read enable, register clear)", Component::logicGate, 2.0},
   };
   for (const MapCostLine& l : c.lines) c.gates += l.count * gateEquivalents(l.component, t);

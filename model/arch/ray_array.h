@@ -229,9 +229,9 @@ void streamRowThroughPes(const FrameSetup& fs, int row, RayPeCounters& counters,
                               fs.rays.begin() + size_t(row) * width + last + 1);
     std::vector<RayPeConfig> cfg(rays.size());
     for (int j = first; j <= last; ++j)
-      cfg[j - first] =
-          RayPeConfig{fs.rayDx, fs.rayDz, uint16_t(j),     lx, lz, fs.fmt.rayFracBits,
-                      fs.fmt.pvSlots, fs.fmt.rayPe == RayPeMode::paper};
+      cfg[j - first] = RayPeConfig{
+          fs.rayDx, fs.rayDz,           uint16_t(j),    lx,
+          lz,       fs.fmt.rayFracBits, fs.fmt.pvSlots, fs.fmt.rayPe == RayPeMode::paper};
     for (int z = 0; z < fs.dims[2]; ++z) {
       if (plan && plan->header(z)) {
         RayStreamSlot header;

@@ -34,7 +34,7 @@ struct RayRowHit {
 // will write into it, found at entry).
 struct RayEntry {
   bool valid = false;
-  bool hold = false;  // ring: the slot goes round again unchanged (its next column is late)
+  bool hold = false;    // ring: the slot goes round again unchanged (its next column is late)
   bool header = false;  // space leaping's plane header for plane z (no column, no voxel)
   int pass = 0, x = 0, z = 0;
   std::vector<RayRowHit> hits;
