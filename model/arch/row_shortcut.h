@@ -168,15 +168,16 @@ struct BlockWalk {
     const int64_t x0 = ray.rx, z0 = ray.rz, xk = x0 + k0 * s.dx, zk = z0 + k0 * s.dz;
     bx = int(xk >> s.shift);
     bz = int(zk >> s.shift);
-    const int64_t nz = (int64_t(bz + 1) << s.shift) - z0;  // > 0
+    const int64_t side = int64_t(1) << s.shift;      // a block's side (multiplied: bx may be -1)
+    const int64_t nz = int64_t(bz + 1) * side - z0;  // > 0
     kz = (nz + s.dz - 1) / s.dz;
     remZ = kz * s.dz - nz;
     if (s.dx > 0) {
-      const int64_t nx = (int64_t(bx + 1) << s.shift) - x0;
+      const int64_t nx = int64_t(bx + 1) * side - x0;
       kx = (nx + s.dx - 1) / s.dx;
       remX = kx * s.dx - nx;
     } else if (s.dx < 0) {  // the first step below the block's low side: floor(n / |dx|) + 1
-      const int64_t nx = x0 - (int64_t(bx) << s.shift);  // >= 0
+      const int64_t nx = x0 - int64_t(bx) * side;  // >= 0
       kx = nx / s.adx + 1;
       remX = nx - (kx - 1) * s.adx;
     }
